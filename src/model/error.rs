@@ -1,0 +1,52 @@
+//! Errors of the model, carrying the data a user needs to fix the input.
+
+use std::fmt;
+
+/// Everything the model can refuse or report. One function in the FMI layer maps these to FMI
+/// statuses and log lines; `Display` gives the message.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModelError {
+    /// A parameter breaks a rule: `name` is the FMI variable name.
+    InvalidParameter {
+        name: &'static str,
+        value: f64,
+        rule: String,
+    },
+    /// An input value is refused (the previous value is kept by the caller).
+    InvalidInput {
+        name: &'static str,
+        value: f64,
+        rule: String,
+    },
+    /// The quasi-static equilibrium solve at the end of initialization did not converge.
+    EquilibriumFailed { iterations: usize, residual: f64 },
+    /// The state became non-finite or left the range the contact law is valid for during a step.
+    /// The state of the start of the step has been restored.
+    Diverged { time: f64, cause: String },
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModelError::InvalidParameter { name, value, rule } => {
+                write!(f, "invalid parameter {name} = {value}: {rule}")
+            }
+            ModelError::InvalidInput { name, value, rule } => {
+                write!(f, "invalid input {name} = {value}: {rule}")
+            }
+            ModelError::EquilibriumFailed {
+                iterations,
+                residual,
+            } => write!(
+                f,
+                "quasi-static equilibrium did not converge in {iterations} iterations \
+                 (force residual {residual:.3e} N)"
+            ),
+            ModelError::Diverged { time, cause } => {
+                write!(f, "model diverged at t = {time:.9} s: {cause}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}

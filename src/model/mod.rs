@@ -1,0 +1,19 @@
+//! The bearing model: plain safe Rust, no FMI, no `unsafe`.
+//!
+//! Specification: `MODEL.md` (project shared docs) and the paper
+//! "Vibration Analysis of Axle Box Bearing Considering the Coupling Effects of Local Defects and
+//! Track Irregularities". Equation numbers (Eq. n) are the paper's.
+#![forbid(unsafe_code)]
+
+mod contact;
+mod dynamics;
+mod equilibrium;
+mod error;
+mod frequencies;
+mod integrator;
+mod parameters;
+
+pub use dynamics::{Model, Outputs, RingMotion};
+pub use error::ModelError;
+pub use frequencies::Frequencies;
+pub use parameters::{Derived, Inputs, MAX_ROLLERS, Parameters};

@@ -1,0 +1,510 @@
+//! Parameters (Table 1 of the paper as defaults), inputs, and the quantities derived from them.
+//!
+//! One unit system inside: SI, radians. Empirical formulas that are stated in mm and N in the
+//! literature (Palmgren, Zhai) convert at this edge, each with a test at a literature point.
+
+use serde::{Deserialize, Serialize};
+
+use super::error::ModelError;
+
+/// The largest roller count the interface supports (`roller[k].*` outputs exist for k = 1..=40).
+pub const MAX_ROLLERS: usize = 40;
+
+/// Gravitational acceleration g [m/s²]. 9.81 reproduces MODEL.md §4's P0 ≈ 29 975 N.
+pub const GRAVITY: f64 = 9.81;
+
+/// Palmgren's line-contact law δ[mm] = 3.84e-5 Q[N]^0.9 / l[mm]^0.8 (Harris, Rolling Bearing
+/// Analysis), valid for steel with E = 2.075e11 Pa and ν = 0.3.
+const PALMGREN_COEFFICIENT: f64 = 3.84e-5;
+/// E' = E/(1 − ν²) of the steel Palmgren's law was fitted to [Pa].
+const PALMGREN_REFERENCE_MODULUS: f64 = 2.075e11 / (1.0 - 0.3 * 0.3);
+
+/// Zhai's conical-tread wheel–rail contact constant G = 4.57 R^(−0.149) · 1e-8 [m/N^(2/3)],
+/// R the wheel rolling radius [m] (Zhai, Vehicle–Track Coupled Dynamics).
+const ZHAI_CONICAL_COEFFICIENT: f64 = 4.57e-8;
+const ZHAI_CONICAL_EXPONENT: f64 = -0.149;
+
+/// Bearing, housing, wheelset and integration parameters. Defaults are the paper's Table 1
+/// (roller defects and track belong to other modules).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    /// Number of rollers N_b [-].
+    pub roller_count: usize,
+    /// Roller diameter d_b [m].
+    pub roller_diameter: f64,
+    /// Roller (effective contact) length l [m].
+    pub roller_length: f64,
+    /// Inner raceway diameter d_ri [m].
+    pub inner_raceway_diameter: f64,
+    /// Outer raceway diameter d_ro [m].
+    pub outer_raceway_diameter: f64,
+    /// Roller mass m_b [kg].
+    pub roller_mass: f64,
+    /// Mass of inner ring and half wheelset m_r [kg].
+    pub inner_ring_mass: f64,
+    /// Mass of outer ring and housing m_o [kg].
+    pub outer_ring_mass: f64,
+    /// Young's modulus E of rollers and rings [Pa].
+    pub youngs_modulus: f64,
+    /// Poisson's ratio ν [-].
+    pub poisson_ratio: f64,
+    /// Contact damping c_rr [N·s/m] (Eq. 4).
+    pub contact_damping: f64,
+    /// Support stiffness k_o between housing and frame [N/m] (Eq. 26; Table 1 prints N·s/m).
+    pub support_stiffness: f64,
+    /// Support damping c_o [N·s/m] (Eq. 26).
+    pub support_damping: f64,
+    /// Wheel rolling radius R [m]: vehicle speed V = ω_i R and Zhai's G.
+    pub wheel_radius: f64,
+    /// Fixed RK4 substep h [s].
+    pub substep_size: f64,
+    /// Contact stiffness K_c [N/m^(10/9)]; 0 derives it from E, ν and l (Palmgren).
+    pub contact_stiffness_override: f64,
+    /// Wheel–rail contact constant G [m/N^(2/3)]; 0 derives it from the wheel radius (Zhai).
+    pub wheel_rail_constant_override: f64,
+    /// Static wheel load P0 [N]; 0 derives it from static consistency (support unloaded at rest).
+    pub static_wheel_load_override: f64,
+    /// Traction at the roller–race contacts (Eq. 6) on or off (off: frictionless, for checks).
+    pub traction_enabled: bool,
+    /// Azimuth θ_1 of roller 1 at t = 0, from +Y towards +Z [rad]; roller j sits at
+    /// θ_1 + 2π(j−1)/N_b. The default π/2 puts roller 1 at the centre of the load zone.
+    pub first_roller_azimuth: f64,
+}
+
+impl Default for Parameters {
+    fn default() -> Self {
+        Parameters {
+            roller_count: 17,
+            roller_diameter: 0.026,
+            roller_length: 0.050,
+            inner_raceway_diameter: 0.164,
+            outer_raceway_diameter: 0.216,
+            roller_mass: 0.2,
+            inner_ring_mass: 851.0,
+            outer_ring_mass: 35.0,
+            youngs_modulus: 2.0e11,
+            poisson_ratio: 0.25,
+            contact_damping: 5.0,
+            support_stiffness: 2.5e9,
+            support_damping: 1.776e4,
+            wheel_radius: 0.43,
+            substep_size: 1e-6,
+            contact_stiffness_override: 0.0,
+            wheel_rail_constant_override: 0.0,
+            static_wheel_load_override: 0.0,
+            traction_enabled: true,
+            first_roller_azimuth: std::f64::consts::FRAC_PI_2,
+        }
+    }
+}
+
+/// Inputs, held constant over a communication step.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    /// Shaft (inner ring) angular speed ω_i about +X [rad/s].
+    pub shaft_speed: f64,
+    /// Car-body load W pressing the housing down [N].
+    pub car_body_load: f64,
+    /// Displacement (y, z) of the frame the support spring is attached to [m] (MODEL.md §5).
+    pub frame_displacement: [f64; 2],
+    /// Velocity (y, z) of that frame [m/s].
+    pub frame_velocity: [f64; 2],
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Inputs {
+            shaft_speed: 1590.0 * std::f64::consts::PI / 30.0,
+            car_body_load: 21_250.0,
+            frame_displacement: [0.0; 2],
+            frame_velocity: [0.0; 2],
+        }
+    }
+}
+
+/// Largest accepted |shaft speed| [rad/s] (≈ 14 300 rpm, 2 300 km/h on a 0.43 m wheel).
+pub const MAX_SHAFT_SPEED: f64 = 1500.0;
+/// Largest accepted car-body load [N] (100 t on one axle box).
+pub const MAX_CAR_BODY_LOAD: f64 = 1.0e6;
+/// Largest accepted |frame displacement| [m].
+pub const MAX_FRAME_DISPLACEMENT: f64 = 0.1;
+/// Largest accepted |frame velocity| [m/s].
+pub const MAX_FRAME_VELOCITY: f64 = 10.0;
+
+impl Inputs {
+    /// Checks one input value by its FMI name; the caller keeps the previous value on error.
+    pub fn check(name: &'static str, value: f64) -> Result<(), ModelError> {
+        let refuse = |rule: String| Err(ModelError::InvalidInput { name, value, rule });
+        if !value.is_finite() {
+            return refuse("must be finite".into());
+        }
+        match name {
+            "shaftSpeed" if value.abs() > MAX_SHAFT_SPEED => refuse(format!(
+                "|shaftSpeed| must be at most {MAX_SHAFT_SPEED} rad/s"
+            )),
+            "carBodyLoad" if !(0.0..=MAX_CAR_BODY_LOAD).contains(&value) => refuse(format!(
+                "must lie in [0, {MAX_CAR_BODY_LOAD}] N (the car body presses on the housing)"
+            )),
+            "frameDisplacement.y" | "frameDisplacement.z"
+                if value.abs() > MAX_FRAME_DISPLACEMENT =>
+            {
+                refuse(format!(
+                    "magnitude must be at most {MAX_FRAME_DISPLACEMENT} m"
+                ))
+            }
+            "frameVelocity.y" | "frameVelocity.z" if value.abs() > MAX_FRAME_VELOCITY => refuse(
+                format!("magnitude must be at most {MAX_FRAME_VELOCITY} m/s"),
+            ),
+            _ => Ok(()),
+        }
+    }
+
+    /// Checks all inputs.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        Self::check("shaftSpeed", self.shaft_speed)?;
+        Self::check("carBodyLoad", self.car_body_load)?;
+        Self::check("frameDisplacement.y", self.frame_displacement[0])?;
+        Self::check("frameDisplacement.z", self.frame_displacement[1])?;
+        Self::check("frameVelocity.y", self.frame_velocity[0])?;
+        Self::check("frameVelocity.z", self.frame_velocity[1])
+    }
+}
+
+/// Quantities derived from the parameters (and, for P0, the car-body load at initialization).
+/// Each has one source: the override when it is non-zero, else the formula.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Derived {
+    /// Roller radius r_b [m].
+    pub roller_radius: f64,
+    /// Inner raceway radius R_i [m].
+    pub inner_radius: f64,
+    /// Outer raceway radius R_o [m].
+    pub outer_radius: f64,
+    /// Pitch radius r_m = (R_i + R_o)/2 [m].
+    pub pitch_radius: f64,
+    /// Radial clearance P_d = d_ro − d_ri − 2 d_b [m]; negative is a preload.
+    pub radial_clearance: f64,
+    /// Hertz line-contact stiffness K_c of Q = K_c δ^(10/9) [N/m^(10/9)] (Eq. 2).
+    pub contact_stiffness: f64,
+    /// Wheel–rail contact constant G [m/N^(2/3)] (Eq. 11).
+    pub wheel_rail_constant: f64,
+    /// Static wheel load P0 [N] (Eq. 12).
+    pub static_wheel_load: f64,
+    /// Roller polar moment of inertia I_b = m_b r_b²/2 [kg·m²].
+    pub roller_inertia: f64,
+    /// Largest stable RK4 substep for the contact stiffness at these loads [s].
+    pub stable_substep: f64,
+}
+
+/// Palmgren's line-contact stiffness K_c [N/m^(10/9)] for a roller of length `length` [m],
+/// scaled by E'/E'_ref with E' = E/(1 − ν²) (MODEL.md §3).
+///
+/// Palmgren: δ[mm] = 3.84e-5 Q^0.9 / l[mm]^0.8 ⇔ Q = (3.84e-5)^(−10/9) l[mm]^(8/9) δ[mm]^(10/9);
+/// δ[mm] = 1e3 δ[m] converts to SI.
+pub fn palmgren_contact_stiffness(length: f64, youngs_modulus: f64, poisson_ratio: f64) -> f64 {
+    let length_mm = length * 1e3;
+    let per_mm = PALMGREN_COEFFICIENT.powf(-10.0 / 9.0) * length_mm.powf(8.0 / 9.0);
+    let si = per_mm * 1e3_f64.powf(10.0 / 9.0);
+    let reduced_modulus = youngs_modulus / (1.0 - poisson_ratio * poisson_ratio);
+    si * reduced_modulus / PALMGREN_REFERENCE_MODULUS
+}
+
+/// Zhai's conical-tread wheel–rail constant G [m/N^(2/3)] for wheel radius R [m] (MODEL.md §4).
+pub fn zhai_wheel_rail_constant(wheel_radius: f64) -> f64 {
+    ZHAI_CONICAL_COEFFICIENT * wheel_radius.powf(ZHAI_CONICAL_EXPONENT)
+}
+
+/// Small-signal stiffness dQ/dδ = (10/9) K_c^(9/10) Q^(1/10) of the Hertz line contact at load Q.
+pub fn contact_tangent_stiffness(contact_stiffness: f64, load: f64) -> f64 {
+    10.0 / 9.0 * contact_stiffness.powf(0.9) * load.max(1.0).powf(0.1)
+}
+
+/// |ω h| below which classical RK4 is stable for an undamped oscillator is 2.785; we keep a
+/// margin for the nonlinear stiffening of the contacts.
+const RK4_STABLE_OMEGA_H: f64 = 2.0;
+
+impl Parameters {
+    /// Validates every parameter and computes the derived quantities. `car_body_load` is the
+    /// load at initialization, used only for the static wheel load P0 and the stability check.
+    pub fn derive(&self, car_body_load: f64) -> Result<Derived, ModelError> {
+        self.check_values()?;
+        let roller_radius = self.roller_diameter / 2.0;
+        let inner_radius = self.inner_raceway_diameter / 2.0;
+        let outer_radius = self.outer_raceway_diameter / 2.0;
+        let pitch_radius = (inner_radius + outer_radius) / 2.0;
+        // Rounded to 1 pm: the difference of diameters given in metres leaves ~1e-17 m of
+        // round-off (Table 1 would report a preload of 7e-18 m instead of exactly 0).
+        let radial_clearance = ((self.outer_raceway_diameter
+            - self.inner_raceway_diameter
+            - 2.0 * self.roller_diameter)
+            * 1e12)
+            .round()
+            / 1e12;
+        let n = self.roller_count as f64;
+
+        // Rollers must fit on the pitch circle: neighbour centre distance > d_b.
+        let chord = 2.0 * pitch_radius * (std::f64::consts::PI / n).sin();
+        if chord <= self.roller_diameter {
+            return Err(invalid(
+                "rollerCount",
+                n,
+                format!(
+                    "{} rollers of diameter {} m do not fit on the pitch circle of diameter {} m \
+                     (neighbour distance {chord:.6} m must exceed the roller diameter)",
+                    self.roller_count,
+                    self.roller_diameter,
+                    2.0 * pitch_radius
+                ),
+            ));
+        }
+        let max_clearance = 0.01 * self.roller_diameter;
+        if radial_clearance > max_clearance {
+            return Err(invalid(
+                "outerRacewayDiameter",
+                self.outer_raceway_diameter,
+                format!(
+                    "radial clearance d_ro - d_ri - 2 d_b = {radial_clearance:.3e} m exceeds \
+                     1 % of the roller diameter ({max_clearance:.3e} m): rollers would rattle freely"
+                ),
+            ));
+        }
+        let max_preload = 0.002 * self.roller_diameter;
+        if -radial_clearance > max_preload {
+            return Err(invalid(
+                "outerRacewayDiameter",
+                self.outer_raceway_diameter,
+                format!(
+                    "preload -(d_ro - d_ri - 2 d_b) = {:.3e} m exceeds 0.2 % of the roller \
+                     diameter ({max_preload:.3e} m): beyond the Hertz line-contact law",
+                    -radial_clearance
+                ),
+            ));
+        }
+
+        let contact_stiffness = if self.contact_stiffness_override > 0.0 {
+            self.contact_stiffness_override
+        } else {
+            palmgren_contact_stiffness(self.roller_length, self.youngs_modulus, self.poisson_ratio)
+        };
+        let wheel_rail_constant = if self.wheel_rail_constant_override > 0.0 {
+            self.wheel_rail_constant_override
+        } else {
+            zhai_wheel_rail_constant(self.wheel_radius)
+        };
+        let total_mass = self.outer_ring_mass + self.inner_ring_mass + n * self.roller_mass;
+        let static_wheel_load = if self.static_wheel_load_override > 0.0 {
+            self.static_wheel_load_override
+        } else {
+            car_body_load + total_mass * GRAVITY
+        };
+
+        // Stability of RK4 for a roller between two contacts at a generous peak load
+        // (10 × the mean load per roller, preload included).
+        let preload_load = contact_stiffness * (-radial_clearance / 2.0).max(0.0).powf(10.0 / 9.0);
+        let peak_load = 10.0 * static_wheel_load / n + preload_load;
+        let k = contact_tangent_stiffness(contact_stiffness, peak_load);
+        let omega_roller = (2.0 * k / self.roller_mass).sqrt();
+        let omega_support = (self.support_stiffness / self.outer_ring_mass).sqrt();
+        let stable_substep = RK4_STABLE_OMEGA_H / omega_roller.max(omega_support);
+        if self.substep_size > stable_substep {
+            return Err(invalid(
+                "substepSize",
+                self.substep_size,
+                format!(
+                    "must not exceed the RK4 stability limit {stable_substep:.3e} s of the \
+                     contact stiffness at these loads"
+                ),
+            ));
+        }
+
+        Ok(Derived {
+            roller_radius,
+            inner_radius,
+            outer_radius,
+            pitch_radius,
+            radial_clearance,
+            contact_stiffness,
+            wheel_rail_constant,
+            static_wheel_load,
+            roller_inertia: 0.5 * self.roller_mass * roller_radius * roller_radius,
+            stable_substep,
+        })
+    }
+
+    /// Checks each value on its own (finite, sign, range); the geometry as a whole is checked in
+    /// [`Parameters::derive`].
+    fn check_values(&self) -> Result<(), ModelError> {
+        let n = self.roller_count;
+        if !(3..=MAX_ROLLERS).contains(&n) {
+            return Err(invalid(
+                "rollerCount",
+                n as f64,
+                format!("must lie in 3..={MAX_ROLLERS}"),
+            ));
+        }
+        let positive = [
+            ("rollerDiameter", self.roller_diameter),
+            ("rollerLength", self.roller_length),
+            ("innerRacewayDiameter", self.inner_raceway_diameter),
+            ("outerRacewayDiameter", self.outer_raceway_diameter),
+            ("rollerMass", self.roller_mass),
+            ("innerRingMass", self.inner_ring_mass),
+            ("outerRingMass", self.outer_ring_mass),
+            ("youngsModulus", self.youngs_modulus),
+            ("supportStiffness", self.support_stiffness),
+            ("wheelRadius", self.wheel_radius),
+            ("substepSize", self.substep_size),
+        ];
+        for (name, value) in positive {
+            if !value.is_finite() || value <= 0.0 {
+                return Err(invalid(name, value, "must be finite and > 0".into()));
+            }
+        }
+        let non_negative = [
+            ("contactDamping", self.contact_damping),
+            ("supportDamping", self.support_damping),
+            ("contactStiffnessOverride", self.contact_stiffness_override),
+            (
+                "wheelRailConstantOverride",
+                self.wheel_rail_constant_override,
+            ),
+            ("staticWheelLoadOverride", self.static_wheel_load_override),
+        ];
+        for (name, value) in non_negative {
+            if !value.is_finite() || value < 0.0 {
+                return Err(invalid(name, value, "must be finite and >= 0".into()));
+            }
+        }
+        if !self.poisson_ratio.is_finite() || !(0.0..0.5).contains(&self.poisson_ratio) {
+            return Err(invalid(
+                "poissonRatio",
+                self.poisson_ratio,
+                "must lie in [0, 0.5)".into(),
+            ));
+        }
+        if !self.first_roller_azimuth.is_finite() {
+            return Err(invalid(
+                "firstRollerAzimuth",
+                self.first_roller_azimuth,
+                "must be finite".into(),
+            ));
+        }
+        if self.outer_raceway_diameter <= self.inner_raceway_diameter {
+            return Err(invalid(
+                "outerRacewayDiameter",
+                self.outer_raceway_diameter,
+                format!(
+                    "must exceed innerRacewayDiameter = {} m",
+                    self.inner_raceway_diameter
+                ),
+            ));
+        }
+        if self.substep_size > 1e-3 {
+            return Err(invalid(
+                "substepSize",
+                self.substep_size,
+                "must be at most 1e-3 s".into(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn invalid(name: &'static str, value: f64, rule: String) -> ModelError {
+    ModelError::InvalidParameter { name, value, rule }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// MODEL.md §3: K_c = 8.06e4 l[mm]^(8/9) N/mm^(10/9), 5.6e9 N/m^(10/9) for l = 50 mm at the
+    /// reference steel, ≈ 5.3e9 for E = 2.0e11, ν = 0.25.
+    #[test]
+    fn palmgren_stiffness_at_literature_point() {
+        let reference = palmgren_contact_stiffness(0.05, 2.075e11, 0.3);
+        assert!((reference / 5.62e9 - 1.0).abs() < 0.005, "{reference}");
+        // Per mm: 8.06e4 · 50^(8/9) N/mm^(10/9) at δ = 1 mm.
+        let per_mm = reference / 1e3_f64.powf(10.0 / 9.0);
+        assert!((per_mm / (8.06e4 * 50f64.powf(8.0 / 9.0)) - 1.0).abs() < 0.002);
+        let table1 = palmgren_contact_stiffness(0.05, 2.0e11, 0.25);
+        assert!((table1 / 5.26e9 - 1.0).abs() < 0.005, "{table1}");
+    }
+
+    /// MODEL.md §4: G ≈ 5.18e-8 m/N^(2/3) for R = 0.43 m; P0 ≈ 29 975 N for Table 1.
+    #[test]
+    fn wheel_rail_constants_at_literature_point() {
+        let derived = Parameters::default().derive(21_250.0).unwrap();
+        assert!((derived.wheel_rail_constant / 5.18e-8 - 1.0).abs() < 0.002);
+        assert!((derived.static_wheel_load - 29_975.0).abs() < 1.0);
+        assert_eq!(derived.radial_clearance, 0.0);
+    }
+
+    #[test]
+    fn refusals_name_the_parameter() {
+        let cases: Vec<(Parameters, &str)> = vec![
+            (
+                Parameters {
+                    roller_count: 2,
+                    ..Default::default()
+                },
+                "rollerCount",
+            ),
+            (
+                Parameters {
+                    roller_count: 30,
+                    ..Default::default()
+                },
+                "rollerCount",
+            ),
+            (
+                Parameters {
+                    roller_mass: -1.0,
+                    ..Default::default()
+                },
+                "rollerMass",
+            ),
+            (
+                Parameters {
+                    youngs_modulus: f64::NAN,
+                    ..Default::default()
+                },
+                "youngsModulus",
+            ),
+            (
+                Parameters {
+                    outer_raceway_diameter: 0.220,
+                    ..Default::default()
+                },
+                "outerRacewayDiameter",
+            ),
+            (
+                Parameters {
+                    outer_raceway_diameter: 0.2159,
+                    ..Default::default()
+                },
+                "outerRacewayDiameter",
+            ),
+            (
+                Parameters {
+                    substep_size: 1e-4,
+                    ..Default::default()
+                },
+                "substepSize",
+            ),
+            (
+                Parameters {
+                    poisson_ratio: 0.5,
+                    ..Default::default()
+                },
+                "poissonRatio",
+            ),
+        ];
+        for (parameters, expected) in cases {
+            match parameters.derive(21_250.0) {
+                Err(ModelError::InvalidParameter { name, .. }) => assert_eq!(name, expected),
+                other => panic!("{expected}: expected a refusal, got {other:?}"),
+            }
+        }
+    }
+}
