@@ -1,119 +1,777 @@
-//! TEMPORARY API STUB — replaced by the real dynamics in the next commits. Public API is final.
+//! Equations of motion of the bearing system (Eqs. 1–6, 13, 26–29; MODEL.md §2–5, §8–9).
+//!
+//! Frames (MODEL.md §1): Y horizontal, Z vertical up (gravity −Z), X = Y × Z the shaft axis.
+//! Roller azimuth θ from +Y towards +Z; e_r = (cos θ, sin θ), e_θ = (−sin θ, cos θ). With no tilt
+//! and no skew (the paper's assumption 3) the Cardan chain of Eqs. 7–10 is exact 2-D vector
+//! algebra in the plane, done here with the exact contact normals.
+//!
+//! State vector (first-order, 9 + 6 N_b values), roller data laid out as arrays (one array per
+//! quantity) so the loops over rollers read contiguous memory:
+//!
+//! | index | value |
+//! |---|---|
+//! | 0, 1 / 2, 3 | outer ring y_o, z_o [m] / ẏ_o, ż_o [m/s] |
+//! | 4, 5 / 6, 7 | inner ring y_r, z_r [m] / ẏ_r, ż_r [m/s] |
+//! | 8 | inner ring rotation angle θ_i [rad] (θ̇_i = ω_i, the shaft-speed input) |
+//! | 9 + j | roller j radial position r_j [m] |
+//! | 9 + N + j | ṙ_j [m/s] |
+//! | 9 + 2N + j | orbital angle θ_j [rad] |
+//! | 9 + 3N + j | orbital speed θ̇_j [rad/s] |
+//! | 9 + 4N + j | absolute spin angle φ_j about +X [rad] |
+//! | 9 + 5N + j | absolute spin rate ω_b,j [rad/s] |
+//!
+//! Ring displacements are measured from the concentric (geometric) position; the wheel–rail
+//! deflection is measured from the static equilibrium found at initialization (MODEL.md §4).
 
 use serde::{Deserialize, Serialize};
 
+use super::contact::{damped_normal_force, hertz_energy, traction_coefficient};
 use super::error::ModelError;
 use super::frequencies::Frequencies;
-use super::parameters::{Derived, Inputs, MAX_ROLLERS, Parameters};
+use super::integrator::{Rk4Workspace, rk4_step};
+use super::parameters::{Derived, GRAVITY, Inputs, MAX_ROLLERS, Parameters};
 
-/// Motion of a ring centre in (y, z) [m, m/s, m/s²].
+pub(super) const OUTER_Y: usize = 0;
+pub(super) const OUTER_Z: usize = 1;
+pub(super) const OUTER_VY: usize = 2;
+pub(super) const OUTER_VZ: usize = 3;
+pub(super) const INNER_Y: usize = 4;
+pub(super) const INNER_Z: usize = 5;
+pub(super) const INNER_VY: usize = 6;
+pub(super) const INNER_VZ: usize = 7;
+pub(super) const INNER_ANGLE: usize = 8;
+/// Number of ring states before the roller arrays.
+pub(super) const RING_STATES: usize = 9;
+
+/// Offsets of the roller arrays in the state vector for N rollers.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct RollerLayout {
+    pub n: usize,
+}
+
+impl RollerLayout {
+    pub fn radius(self, j: usize) -> usize {
+        RING_STATES + j
+    }
+    pub fn radial_rate(self, j: usize) -> usize {
+        RING_STATES + self.n + j
+    }
+    pub fn azimuth(self, j: usize) -> usize {
+        RING_STATES + 2 * self.n + j
+    }
+    pub fn orbital_rate(self, j: usize) -> usize {
+        RING_STATES + 3 * self.n + j
+    }
+    pub fn spin(self, j: usize) -> usize {
+        RING_STATES + 4 * self.n + j
+    }
+    pub fn spin_rate(self, j: usize) -> usize {
+        RING_STATES + 5 * self.n + j
+    }
+    pub fn len(self) -> usize {
+        RING_STATES + 6 * self.n
+    }
+}
+
+/// Motion of a ring centre in (y, z): displacement [m], velocity [m/s], acceleration [m/s²].
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct RingMotion {
     pub displacement: [f64; 2],
     pub velocity: [f64; 2],
+    /// From the equations of motion at the communication point (not differenced).
     pub acceleration: [f64; 2],
+}
+
+/// State of one roller: radial position r [m], ṙ [m/s], orbital angle θ (unwrapped) [rad],
+/// θ̇ [rad/s], absolute spin angle φ [rad] and rate ω_b [rad/s] about +X.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RollerState {
+    pub radius: f64,
+    pub radial_rate: f64,
+    pub azimuth: f64,
+    pub orbital_rate: f64,
+    pub spin: f64,
+    pub spin_rate: f64,
 }
 
 /// Everything observable at a communication point.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Outputs {
+    /// Outer ring + housing.
     pub outer_ring: RingMotion,
+    /// Inner ring + half wheelset.
     pub inner_ring: RingMotion,
+    /// Wheel–rail normal force P (Eq. 13) [N], pushing the wheelset up; 0 when contact is lost.
     pub wheel_rail_force: f64,
+    /// True when the wheel–rail contact is lost now or was lost at any substep of the last step.
     pub wheel_rail_contact_lost: bool,
+    /// Force (y, z) the support spring-damper exerts on the housing [N]; the frame (bogie)
+    /// receives the opposite.
     pub support_force: [f64; 2],
+    /// Mean orbital speed of the rollers (cage speed) [rad/s].
     pub cage_speed: f64,
+    /// Torque about +X the shaft drive must supply to hold the prescribed speed against the
+    /// roller traction on the inner ring [N·m].
     pub friction_torque: f64,
+    /// Smallest surface gap between neighbouring rollers [m] (negative: they are in contact).
     pub minimum_roller_gap: f64,
+    /// Normal load of roller k on the inner race [N] (0 beyond the roller count).
     pub roller_inner_load: [f64; MAX_ROLLERS],
+    /// Normal load of roller k on the outer race [N].
     pub roller_outer_load: [f64; MAX_ROLLERS],
+    /// Orbital angle θ of roller k in [0, 2π) [rad].
     pub roller_azimuth: [f64; MAX_ROLLERS],
+    /// Characteristic frequencies at the current shaft speed.
     pub frequencies: Frequencies,
 }
 
-/// Plain-data snapshot of a model (for FMU state get/set/serialize).
+/// Constants of the equations of motion, computed once from parameters and derived values.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Constants {
+    pub layout: RollerLayout,
+    pub contact_stiffness: f64,
+    pub contact_damping: f64,
+    pub roller_radius: f64,
+    pub roller_diameter: f64,
+    pub inner_radius: f64,
+    pub outer_radius: f64,
+    pub pitch_radius: f64,
+    pub roller_mass: f64,
+    pub roller_inertia: f64,
+    pub inner_mass: f64,
+    pub outer_mass: f64,
+    pub support_stiffness: f64,
+    pub support_damping: f64,
+    pub wheel_rail_constant: f64,
+    /// P0^(2/3) [N^(2/3)].
+    pub static_load_two_thirds: f64,
+    pub traction: bool,
+}
+
+impl Constants {
+    pub fn new(parameters: &Parameters, derived: &Derived) -> Constants {
+        Constants {
+            layout: RollerLayout {
+                n: parameters.roller_count,
+            },
+            contact_stiffness: derived.contact_stiffness,
+            contact_damping: parameters.contact_damping,
+            roller_radius: derived.roller_radius,
+            roller_diameter: parameters.roller_diameter,
+            inner_radius: derived.inner_radius,
+            outer_radius: derived.outer_radius,
+            pitch_radius: derived.pitch_radius,
+            roller_mass: parameters.roller_mass,
+            roller_inertia: derived.roller_inertia,
+            inner_mass: parameters.inner_ring_mass,
+            outer_mass: parameters.outer_ring_mass,
+            support_stiffness: parameters.support_stiffness,
+            support_damping: parameters.support_damping,
+            wheel_rail_constant: derived.wheel_rail_constant,
+            static_load_two_thirds: derived.static_wheel_load.powf(2.0 / 3.0),
+            traction: parameters.traction_enabled,
+        }
+    }
+
+    /// Kinematic (pure-rolling) orbital speed θ̇ = ω_i R_i / (2 r_m) and absolute roller spin
+    /// ω_b = −r_m θ̇ / r_b (MODEL.md §3).
+    pub fn kinematic_speeds(&self, shaft_speed: f64) -> (f64, f64) {
+        let orbital = shaft_speed * self.inner_radius / (2.0 * self.pitch_radius);
+        (orbital, -self.pitch_radius * orbital / self.roller_radius)
+    }
+
+    /// The bracket P0^(2/3) + (TI − (z_r − z_ref))/G of Eq. 13 [N^(2/3)]; contact when > 0.
+    #[inline]
+    pub fn wheel_rail_bracket(&self, inner_z: f64, reference_z: f64) -> f64 {
+        self.static_load_two_thirds - (inner_z - reference_z) / self.wheel_rail_constant
+    }
+}
+
+/// Wheel–rail force P = bracket^(3/2) for a positive bracket, else 0 (Eq. 13).
+#[inline]
+pub(super) fn wheel_rail_force(bracket: f64) -> f64 {
+    if bracket > 0.0 {
+        bracket * bracket.sqrt()
+    } else {
+        0.0
+    }
+}
+
+/// Quantities recorded by a right-hand-side evaluation for the outputs.
+#[derive(Debug, Clone)]
+pub(super) struct Probe {
+    pub inner_load: [f64; MAX_ROLLERS],
+    pub outer_load: [f64; MAX_ROLLERS],
+    pub wheel_rail_force: f64,
+    pub wheel_rail_bracket: f64,
+    pub support_force: [f64; 2],
+    pub friction_torque: f64,
+    pub minimum_roller_gap: f64,
+}
+
+impl Default for Probe {
+    fn default() -> Self {
+        Probe {
+            inner_load: [0.0; MAX_ROLLERS],
+            outer_load: [0.0; MAX_ROLLERS],
+            wheel_rail_force: 0.0,
+            wheel_rail_bracket: 0.0,
+            support_force: [0.0; 2],
+            friction_torque: 0.0,
+            minimum_roller_gap: f64::INFINITY,
+        }
+    }
+}
+
+/// Right-hand side ẏ = f(y) of the equations of motion with inputs held (Eqs. 26–29).
+///
+/// Per roller j (centre p = r e_r, velocity ṗ = ṙ e_r + r θ̇ e_θ):
+/// - inner contact: n = (p − c_r)/|p − c_r|, δ_i = R_i + r_b − |p − c_r| (Eq. 1), normal force
+///   N_i = max(K_c δ_i^(10/9) + c_rr δ̇_i, 0) along +n on the roller; tangent t = X × n;
+///   slip of race over roller v_s = t·(ċ_r − ṗ) + ω_i R_i + ω_b r_b (Eq. 3); traction
+///   κ(v_s) N_i along t on the roller (Eqs. 5–6), spin moment −r_b κ N_i, ring gets the opposite
+///   force and the torque −R_i κ N_i;
+/// - outer contact: n = (p − c_o)/|p − c_o|, δ_o = |p − c_o| + r_b − R_o, normal force along −n,
+///   slip v_s = t·(ċ_o − ṗ) − ω_b r_b, spin moment +r_b κ N_o, ring gets the opposite force;
+/// - roller–roller contact with the next roller (MODEL.md §9): Hertz line contact with the same
+///   K_c and c_rr, δ = d_b − |p_(j+1) − p_j|, normal force only;
+/// - Eq. 28: m_b (r̈ − r θ̇²) = F_r − m_b g sin θ, m_b (r θ̈ + 2 ṙ θ̇) = F_θ − m_b g cos θ;
+///   Eq. 29: I_b ω̇_b = M_b.
+///
+/// Rings (Eqs. 26–27 with the support attached to a moving frame, MODEL.md §5):
+/// m_o q̈_o = Σ F_(rollers→outer) − k_o (q_o − q_f) − c_o (q̇_o − q̇_f) − (0, m_o g + W);
+/// m_r q̈_r = Σ F_(rollers→inner) + (0, P − m_r g).
+pub(super) fn derivatives(
+    c: &Constants,
+    inputs: &Inputs,
+    reference_z: f64,
+    y: &[f64],
+    dy: &mut [f64],
+    mut probe: Option<&mut Probe>,
+) {
+    let layout = c.layout;
+    let n = layout.n;
+    let (yo, zo, vyo, vzo) = (y[OUTER_Y], y[OUTER_Z], y[OUTER_VY], y[OUTER_VZ]);
+    let (yr, zr, vyr, vzr) = (y[INNER_Y], y[INNER_Z], y[INNER_VY], y[INNER_VZ]);
+    let omega_i = inputs.shaft_speed;
+    let inner_surface_speed = omega_i * c.inner_radius;
+
+    let mut outer_force = [0.0f64; 2];
+    let mut inner_force = [0.0f64; 2];
+    let mut inner_torque = 0.0f64;
+
+    // Roller centres and velocities, needed for the roller–roller contacts.
+    let mut px = [0.0f64; MAX_ROLLERS];
+    let mut pz = [0.0f64; MAX_ROLLERS];
+    let mut vx = [0.0f64; MAX_ROLLERS];
+    let mut vz = [0.0f64; MAX_ROLLERS];
+    let mut sin_t = [0.0f64; MAX_ROLLERS];
+    let mut cos_t = [0.0f64; MAX_ROLLERS];
+    // Contact forces on each roller (Cartesian) and spin moments.
+    let mut fy = [0.0f64; MAX_ROLLERS];
+    let mut fz = [0.0f64; MAX_ROLLERS];
+    let mut moment = [0.0f64; MAX_ROLLERS];
+
+    for j in 0..n {
+        let r = y[layout.radius(j)];
+        let rdot = y[layout.radial_rate(j)];
+        let (s, co) = y[layout.azimuth(j)].sin_cos();
+        let thdot = y[layout.orbital_rate(j)];
+        sin_t[j] = s;
+        cos_t[j] = co;
+        px[j] = r * co;
+        pz[j] = r * s;
+        // ṗ = ṙ e_r + r θ̇ e_θ
+        vx[j] = rdot * co - r * thdot * s;
+        vz[j] = rdot * s + r * thdot * co;
+    }
+
+    for j in 0..n {
+        let spin_rate = y[layout.spin_rate(j)];
+        let mut f = [0.0f64; 2];
+        let mut m = 0.0f64;
+
+        // Inner race contact.
+        let (dx, dz) = (px[j] - yr, pz[j] - zr);
+        let dist = (dx * dx + dz * dz).sqrt();
+        let (nx, nz) = (dx / dist, dz / dist);
+        let deflection = c.inner_radius + c.roller_radius - dist;
+        let mut inner_load = 0.0;
+        if deflection > 0.0 {
+            let (rvx, rvz) = (vyr - vx[j], vzr - vz[j]);
+            let rate = nx * rvx + nz * rvz; // δ̇_i = −n·(ṗ − ċ_r)
+            let load =
+                damped_normal_force(c.contact_stiffness, c.contact_damping, deflection, rate);
+            inner_load = load;
+            let (tx, tz) = (-nz, nx);
+            let mut ft = 0.0;
+            if c.traction {
+                let slip = tx * rvx + tz * rvz + inner_surface_speed + spin_rate * c.roller_radius;
+                ft = traction_coefficient(slip) * load;
+            }
+            let fx_c = load * nx + ft * tx;
+            let fz_c = load * nz + ft * tz;
+            f[0] += fx_c;
+            f[1] += fz_c;
+            m -= c.roller_radius * ft;
+            inner_force[0] -= fx_c;
+            inner_force[1] -= fz_c;
+            inner_torque -= c.inner_radius * ft;
+        }
+
+        // Outer race contact.
+        let (dx, dz) = (px[j] - yo, pz[j] - zo);
+        let dist = (dx * dx + dz * dz).sqrt();
+        let (nx, nz) = (dx / dist, dz / dist);
+        let deflection = dist + c.roller_radius - c.outer_radius;
+        let mut outer_load = 0.0;
+        if deflection > 0.0 {
+            let (rvx, rvz) = (vyo - vx[j], vzo - vz[j]);
+            let rate = -(nx * rvx + nz * rvz); // δ̇_o = n·(ṗ − ċ_o)
+            let load =
+                damped_normal_force(c.contact_stiffness, c.contact_damping, deflection, rate);
+            outer_load = load;
+            let (tx, tz) = (-nz, nx);
+            let mut ft = 0.0;
+            if c.traction {
+                let slip = tx * rvx + tz * rvz - spin_rate * c.roller_radius;
+                ft = traction_coefficient(slip) * load;
+            }
+            let fx_c = -load * nx + ft * tx;
+            let fz_c = -load * nz + ft * tz;
+            f[0] += fx_c;
+            f[1] += fz_c;
+            m += c.roller_radius * ft;
+            outer_force[0] -= fx_c;
+            outer_force[1] -= fz_c;
+        }
+
+        fy[j] += f[0];
+        fz[j] += f[1];
+        moment[j] = m;
+        if let Some(p) = probe.as_deref_mut() {
+            p.inner_load[j] = inner_load;
+            p.outer_load[j] = outer_load;
+        }
+    }
+
+    // Roller–roller contact between neighbours j and j + 1 (cyclic).
+    let mut minimum_gap = f64::INFINITY;
+    for j in 0..n {
+        let k = if j + 1 == n { 0 } else { j + 1 };
+        let (dx, dz) = (px[k] - px[j], pz[k] - pz[j]);
+        let dist = (dx * dx + dz * dz).sqrt();
+        let gap = dist - c.roller_diameter;
+        minimum_gap = minimum_gap.min(gap);
+        if gap < 0.0 {
+            let (nx, nz) = (dx / dist, dz / dist);
+            let rate = -(nx * (vx[k] - vx[j]) + nz * (vz[k] - vz[j]));
+            let load = damped_normal_force(c.contact_stiffness, c.contact_damping, -gap, rate);
+            fy[j] -= load * nx;
+            fz[j] -= load * nz;
+            fy[k] += load * nx;
+            fz[k] += load * nz;
+        }
+    }
+
+    // Roller equations of motion (Eqs. 28–29).
+    for j in 0..n {
+        let r = y[layout.radius(j)];
+        let rdot = y[layout.radial_rate(j)];
+        let thdot = y[layout.orbital_rate(j)];
+        let (s, co) = (sin_t[j], cos_t[j]);
+        let f_r = fy[j] * co + fz[j] * s;
+        let f_t = -fy[j] * s + fz[j] * co;
+        dy[layout.radius(j)] = rdot;
+        dy[layout.radial_rate(j)] = r * thdot * thdot + f_r / c.roller_mass - GRAVITY * s;
+        dy[layout.azimuth(j)] = thdot;
+        dy[layout.orbital_rate(j)] = (f_t / c.roller_mass - GRAVITY * co - 2.0 * rdot * thdot) / r;
+        dy[layout.spin(j)] = y[layout.spin_rate(j)];
+        dy[layout.spin_rate(j)] = moment[j] / c.roller_inertia;
+    }
+
+    // Support (Eq. 26 with the frame of MODEL.md §5) and wheel–rail force (Eq. 13).
+    let support = [
+        -c.support_stiffness * (yo - inputs.frame_displacement[0])
+            - c.support_damping * (vyo - inputs.frame_velocity[0]),
+        -c.support_stiffness * (zo - inputs.frame_displacement[1])
+            - c.support_damping * (vzo - inputs.frame_velocity[1]),
+    ];
+    let bracket = c.wheel_rail_bracket(zr, reference_z);
+    let wheel_rail = wheel_rail_force(bracket);
+
+    dy[OUTER_Y] = vyo;
+    dy[OUTER_Z] = vzo;
+    dy[OUTER_VY] = (outer_force[0] + support[0]) / c.outer_mass;
+    dy[OUTER_VZ] = (outer_force[1] + support[1] - inputs.car_body_load) / c.outer_mass - GRAVITY;
+    dy[INNER_Y] = vyr;
+    dy[INNER_Z] = vzr;
+    dy[INNER_VY] = inner_force[0] / c.inner_mass;
+    dy[INNER_VZ] = (inner_force[1] + wheel_rail) / c.inner_mass - GRAVITY;
+    dy[INNER_ANGLE] = omega_i;
+
+    if let Some(p) = probe {
+        p.wheel_rail_force = wheel_rail;
+        p.wheel_rail_bracket = bracket;
+        p.support_force = support;
+        p.friction_torque = -inner_torque;
+        p.minimum_roller_gap = minimum_gap;
+    }
+}
+
+/// Plain-data snapshot of a model: everything that determines its future (for FMU states).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ModelSnapshot {
     parameters: Parameters,
+    /// Car-body load at initialization: P0 and the stability check derive from it.
+    initial_car_body_load: f64,
     inputs: Inputs,
     state: Vec<f64>,
+    reference_z: f64,
+    rhs_evaluations: u64,
+    contact_loss_count: u64,
+    contact_lost_in_last_step: bool,
 }
 
+/// The bearing model: parameters, inputs held over a step, and the state at the current time.
+#[derive(Debug, Clone)]
 pub struct Model {
-    parameters: Parameters,
-    derived: Derived,
-    inputs: Inputs,
-    state: Vec<f64>,
+    pub(super) parameters: Parameters,
+    pub(super) derived: Derived,
+    initial_car_body_load: f64,
+    pub(super) constants: Constants,
+    pub(super) inputs: Inputs,
+    pub(super) state: Vec<f64>,
+    /// z_r of the static equilibrium: the zero of the wheel–rail deflection (MODEL.md §4) [m].
+    pub(super) reference_z: f64,
     rhs_evaluations: u64,
+    contact_loss_count: u64,
+    contact_lost_in_last_step: bool,
+    work: Rk4Workspace,
+    backup: Vec<f64>,
 }
 
 impl Model {
+    /// Validates parameters and inputs, then places the bearing in its quasi-static equilibrium
+    /// (MODEL.md §9) with rollers at their kinematic orbital and spin speeds.
     pub fn new(parameters: Parameters, inputs: Inputs) -> Result<Model, ModelError> {
         inputs.validate()?;
         let derived = parameters.derive(inputs.car_body_load)?;
-        Ok(Model {
+        let constants = Constants::new(&parameters, &derived);
+        let len = constants.layout.len();
+        let mut model = Model {
             parameters,
             derived,
+            initial_car_body_load: inputs.car_body_load,
+            constants,
             inputs,
-            state: vec![0.0; 4],
+            state: vec![0.0; len],
+            reference_z: 0.0,
             rhs_evaluations: 0,
-        })
+            contact_loss_count: 0,
+            contact_lost_in_last_step: false,
+            work: Rk4Workspace::new(len),
+            backup: vec![0.0; len],
+        };
+        model.settle()?;
+        Ok(model)
     }
+
     pub fn parameters(&self) -> &Parameters {
         &self.parameters
     }
+
     pub fn derived(&self) -> &Derived {
         &self.derived
     }
+
     pub fn inputs(&self) -> &Inputs {
         &self.inputs
     }
+
+    /// The raw state vector (layout in the module documentation).
+    pub fn state(&self) -> &[f64] {
+        &self.state
+    }
+
+    /// State of roller `j` (0-based).
+    pub fn roller(&self, j: usize) -> RollerState {
+        let l = self.constants.layout;
+        let y = &self.state;
+        RollerState {
+            radius: y[l.radius(j)],
+            radial_rate: y[l.radial_rate(j)],
+            azimuth: y[l.azimuth(j)],
+            orbital_rate: y[l.orbital_rate(j)],
+            spin: y[l.spin(j)],
+            spin_rate: y[l.spin_rate(j)],
+        }
+    }
+
+    /// Kinematic (pure-rolling) orbital speed and absolute spin rate at the current shaft speed
+    /// [rad/s] (MODEL.md §3).
+    pub fn kinematic_speeds(&self) -> (f64, f64) {
+        self.constants.kinematic_speeds(self.inputs.shaft_speed)
+    }
+
+    /// Replaces all inputs after validating them; on error nothing changes.
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), ModelError> {
         inputs.validate()?;
         self.inputs = inputs;
         Ok(())
     }
+
+    /// Advances the state by `step` seconds with fixed RK4 substeps of `substepSize`; the last
+    /// substep is shorter when `step` is not a whole number of substeps (within 1e-9 of a
+    /// substep it is treated as whole). On a non-finite or physically impossible state the
+    /// state at the start of the step is restored and `ModelError::Diverged` returned, with
+    /// `time` the offset into the step where it was detected.
     pub fn advance(&mut self, step: f64) -> Result<(), ModelError> {
-        let n = (step / self.parameters.substep_size).ceil() as u64;
-        self.rhs_evaluations += 4 * n;
-        self.state[0] += step * self.inputs.shaft_speed;
+        let h = self.parameters.substep_size;
+        let ratio = step / h;
+        let mut whole = ratio.round();
+        if (ratio - whole).abs() > 1e-9 * ratio.max(1.0) {
+            whole = ratio.floor();
+        }
+        let whole = whole as u64;
+        let rest = step - whole as f64 * h;
+        let last = if rest > 1e-9 * h { Some(rest) } else { None };
+        self.backup.copy_from_slice(&self.state);
+        let saved = (
+            self.rhs_evaluations,
+            self.contact_loss_count,
+            self.contact_lost_in_last_step,
+        );
+        self.contact_lost_in_last_step = false;
+        let substeps = whole + u64::from(last.is_some());
+        for i in 0..substeps {
+            let this = if i < whole { h } else { rest };
+            self.substep(this);
+            // A cheap check every 1024 substeps and at the end keeps a blow-up from running on.
+            if (i % 1024 == 1023 || i + 1 == substeps)
+                && let Err(cause) = self.check_state()
+            {
+                self.state.copy_from_slice(&self.backup);
+                (
+                    self.rhs_evaluations,
+                    self.contact_loss_count,
+                    self.contact_lost_in_last_step,
+                ) = saved;
+                let elapsed = (i.min(whole)) as f64 * h;
+                return Err(ModelError::Diverged {
+                    time: elapsed,
+                    cause,
+                });
+            }
+        }
         Ok(())
     }
+
+    fn substep(&mut self, h: f64) {
+        let Model {
+            constants,
+            inputs,
+            reference_z,
+            state,
+            work,
+            ..
+        } = self;
+        rk4_step(state, h, work, |y, dy| {
+            derivatives(constants, inputs, *reference_z, y, dy, None)
+        });
+        self.rhs_evaluations += 4;
+        let bracket = self
+            .constants
+            .wheel_rail_bracket(self.state[INNER_Z], self.reference_z);
+        if bracket <= 0.0 {
+            self.contact_loss_count += 1;
+            self.contact_lost_in_last_step = true;
+        }
+    }
+
+    /// Finite state, rollers between the races within a roller radius, rings within 10 mm of
+    /// their frame / each other: anything else means the integration has blown up.
+    fn check_state(&self) -> Result<(), String> {
+        if let Some(i) = self.state.iter().position(|v| !v.is_finite()) {
+            return Err(format!("state component {i} is not finite"));
+        }
+        let c = &self.constants;
+        for j in 0..c.layout.n {
+            let r = self.state[c.layout.radius(j)];
+            if (r - c.pitch_radius).abs() > c.roller_radius {
+                return Err(format!(
+                    "roller {} left the raceways (radial position {r:.6} m)",
+                    j + 1
+                ));
+            }
+        }
+        let relative = [
+            self.state[OUTER_Y] - self.inputs.frame_displacement[0],
+            self.state[OUTER_Z] - self.inputs.frame_displacement[1],
+            self.state[INNER_Y] - self.state[OUTER_Y],
+            self.state[INNER_Z] - self.state[OUTER_Z],
+        ];
+        if relative.iter().any(|d| d.abs() > 0.01) {
+            return Err(format!(
+                "ring displacement beyond 10 mm (outer vs frame {:.3e}, {:.3e} m; inner vs \
+                 outer {:.3e}, {:.3e} m)",
+                relative[0], relative[1], relative[2], relative[3]
+            ));
+        }
+        Ok(())
+    }
+
+    /// Outputs at the current state and inputs (one extra right-hand-side evaluation, not
+    /// counted in [`Model::rhs_evaluations`]).
     pub fn outputs(&self) -> Outputs {
+        let c = &self.constants;
+        let n = c.layout.n;
+        let mut dy = [0.0f64; RING_STATES + 6 * MAX_ROLLERS];
+        let mut probe = Probe::default();
+        derivatives(
+            c,
+            &self.inputs,
+            self.reference_z,
+            &self.state,
+            &mut dy[..c.layout.len()],
+            Some(&mut probe),
+        );
+        let y = &self.state;
+        let mut azimuth = [0.0; MAX_ROLLERS];
+        let mut cage = 0.0;
+        for j in 0..n {
+            azimuth[j] = y[c.layout.azimuth(j)].rem_euclid(std::f64::consts::TAU);
+            cage += y[c.layout.orbital_rate(j)];
+        }
         Outputs {
-            outer_ring: RingMotion::default(),
-            inner_ring: RingMotion {
-                displacement: [0.0, self.state[0]],
-                ..Default::default()
+            outer_ring: RingMotion {
+                displacement: [y[OUTER_Y], y[OUTER_Z]],
+                velocity: [y[OUTER_VY], y[OUTER_VZ]],
+                acceleration: [dy[OUTER_VY], dy[OUTER_VZ]],
             },
-            wheel_rail_force: self.derived.static_wheel_load,
-            wheel_rail_contact_lost: false,
-            support_force: [0.0; 2],
-            cage_speed: 0.0,
-            friction_torque: 0.0,
-            minimum_roller_gap: 0.0,
-            roller_inner_load: [0.0; MAX_ROLLERS],
-            roller_outer_load: [0.0; MAX_ROLLERS],
-            roller_azimuth: [0.0; MAX_ROLLERS],
+            inner_ring: RingMotion {
+                displacement: [y[INNER_Y], y[INNER_Z]],
+                velocity: [y[INNER_VY], y[INNER_VZ]],
+                acceleration: [dy[INNER_VY], dy[INNER_VZ]],
+            },
+            wheel_rail_force: probe.wheel_rail_force,
+            wheel_rail_contact_lost: probe.wheel_rail_bracket <= 0.0
+                || self.contact_lost_in_last_step,
+            support_force: probe.support_force,
+            cage_speed: cage / n as f64,
+            friction_torque: probe.friction_torque,
+            minimum_roller_gap: probe.minimum_roller_gap,
+            roller_inner_load: probe.inner_load,
+            roller_outer_load: probe.outer_load,
+            roller_azimuth: azimuth,
             frequencies: Frequencies::new(&self.parameters, self.inputs.shaft_speed),
         }
     }
+
+    /// Right-hand-side evaluations since initialization (4 per RK4 substep).
     pub fn rhs_evaluations(&self) -> u64 {
         self.rhs_evaluations
     }
+
+    /// Substeps, since initialization, that ended with the wheel–rail contact lost.
     pub fn contact_loss_count(&self) -> u64 {
-        0
+        self.contact_loss_count
     }
+
+    /// Total mechanical energy [J]: kinetic energy of rings and rollers (orbit and spin; the
+    /// prescribed shaft rotation excluded), Hertz potentials of all contacts, support spring
+    /// (frame at rest), wheel–rail contact U = (2/5) G bracket^(5/2), gravity and the car-body
+    /// load as a constant force. Conserved when traction and all damping are off and the inputs
+    /// are constant.
+    pub fn energy(&self) -> f64 {
+        let c = &self.constants;
+        let y = &self.state;
+        let l = c.layout;
+        let mut e = 0.5 * c.outer_mass * (y[OUTER_VY].powi(2) + y[OUTER_VZ].powi(2))
+            + 0.5 * c.inner_mass * (y[INNER_VY].powi(2) + y[INNER_VZ].powi(2));
+        e += 0.5
+            * c.support_stiffness
+            * ((y[OUTER_Y] - self.inputs.frame_displacement[0]).powi(2)
+                + (y[OUTER_Z] - self.inputs.frame_displacement[1]).powi(2));
+        e += (c.outer_mass * GRAVITY + self.inputs.car_body_load) * y[OUTER_Z];
+        e += c.inner_mass * GRAVITY * y[INNER_Z];
+        let bracket = c.wheel_rail_bracket(y[INNER_Z], self.reference_z);
+        if bracket > 0.0 {
+            e += 0.4 * c.wheel_rail_constant * bracket * bracket * bracket.sqrt();
+        }
+        let mut p = [[0.0f64; 2]; MAX_ROLLERS];
+        for j in 0..l.n {
+            let r = y[l.radius(j)];
+            let (s, co) = y[l.azimuth(j)].sin_cos();
+            p[j] = [r * co, r * s];
+            e += 0.5
+                * c.roller_mass
+                * (y[l.radial_rate(j)].powi(2) + (r * y[l.orbital_rate(j)]).powi(2));
+            e += 0.5 * c.roller_inertia * y[l.spin_rate(j)].powi(2);
+            e += c.roller_mass * GRAVITY * r * s;
+            let di = c.inner_radius + c.roller_radius
+                - ((p[j][0] - y[INNER_Y]).powi(2) + (p[j][1] - y[INNER_Z]).powi(2)).sqrt();
+            let d_o = ((p[j][0] - y[OUTER_Y]).powi(2) + (p[j][1] - y[OUTER_Z]).powi(2)).sqrt()
+                + c.roller_radius
+                - c.outer_radius;
+            e += hertz_energy(c.contact_stiffness, di) + hertz_energy(c.contact_stiffness, d_o);
+        }
+        for j in 0..l.n {
+            let k = (j + 1) % l.n;
+            let dist = ((p[k][0] - p[j][0]).powi(2) + (p[k][1] - p[j][1]).powi(2)).sqrt();
+            e += hertz_energy(c.contact_stiffness, c.roller_diameter - dist);
+        }
+        e
+    }
+
+    /// Plain-data copy of everything that determines the future of this model.
     pub fn snapshot(&self) -> ModelSnapshot {
         ModelSnapshot {
             parameters: self.parameters.clone(),
+            initial_car_body_load: self.initial_car_body_load,
             inputs: self.inputs,
             state: self.state.clone(),
+            reference_z: self.reference_z,
+            rhs_evaluations: self.rhs_evaluations,
+            contact_loss_count: self.contact_loss_count,
+            contact_lost_in_last_step: self.contact_lost_in_last_step,
         }
     }
+
+    /// Rebuilds a model from a snapshot; it continues bit-identically. The snapshot is checked
+    /// (parameters valid and consistent with the stored derived values, state of the right
+    /// length and finite) since it may come from a file.
     pub fn restore(snapshot: ModelSnapshot) -> Result<Model, ModelError> {
-        let mut model = Model::new(snapshot.parameters, snapshot.inputs)?;
-        model.state = snapshot.state;
-        Ok(model)
+        let derived = snapshot.parameters.derive(snapshot.initial_car_body_load)?;
+        snapshot.inputs.validate()?;
+        let constants = Constants::new(&snapshot.parameters, &derived);
+        let len = constants.layout.len();
+        if snapshot.state.len() != len
+            || snapshot.state.iter().any(|v| !v.is_finite())
+            || !snapshot.reference_z.is_finite()
+        {
+            return Err(ModelError::InvalidParameter {
+                name: "FMUstate",
+                value: snapshot.state.len() as f64,
+                rule: format!(
+                    "the saved model state must hold {len} finite values for {} rollers",
+                    constants.layout.n
+                ),
+            });
+        }
+        Ok(Model {
+            parameters: snapshot.parameters,
+            derived,
+            initial_car_body_load: snapshot.initial_car_body_load,
+            constants,
+            inputs: snapshot.inputs,
+            state: snapshot.state,
+            reference_z: snapshot.reference_z,
+            rhs_evaluations: snapshot.rhs_evaluations,
+            contact_loss_count: snapshot.contact_loss_count,
+            contact_lost_in_last_step: snapshot.contact_lost_in_last_step,
+            work: Rk4Workspace::new(len),
+            backup: vec![0.0; len],
+        })
     }
 }

@@ -1,1 +1,244 @@
-//! (filled in by the dynamics commits)
+//! Quasi-static equilibrium at the end of initialization (MODEL.md §9).
+//!
+//! The paper starts from the undeformed geometry; with c_rr = 5 N·s/m (≈ 1e-4 of critical) and
+//! an undamped wheel–rail contact that leaves a start-up transient lasting seconds. Instead the
+//! ring offsets and roller radial positions are solved so that, with the rollers at their
+//! kinematic orbital and spin speeds, every radial force balances:
+//!
+//! - roller j: e_r·(N_i n_i − N_o n_o) + m_b r_j θ̇² − m_b g sin θ_j = 0 (Eq. 28, radial part,
+//!   ṙ = r̈ = 0), solved by bisection in r_j: the left side falls monotonically with r_j;
+//! - outer ring: Σ N_o n_o − k_o (q_o − q_f) − (0, m_o g + W) = 0 (Eq. 26);
+//! - inner ring: −Σ N_i n_i + (0, P0 − m_r g) = 0 (Eq. 27 with P = P0),
+//!
+//! by Newton's method on the four ring coordinates (finite-difference Jacobian, backtracking).
+//! The inner-ring height found is the zero of the wheel–rail deflection, so P = P0 at rest.
+//! Tangential forces (gravity along e_θ) are not balanced: a cageless roller is free to
+//! accelerate along its orbit, and does.
+
+use nalgebra::{Matrix4, Vector4};
+
+use super::contact::hertz_load;
+use super::dynamics::{
+    Constants, INNER_Y, INNER_Z, Model, OUTER_Y, OUTER_Z, RING_STATES, wheel_rail_force,
+};
+use super::error::ModelError;
+use super::parameters::{GRAVITY, Inputs, MAX_ROLLERS};
+
+const MAX_NEWTON_ITERATIONS: usize = 60;
+
+/// Static radial force on a roller at radius `r` and azimuth (sin, cos), with the given ring
+/// centres, and the contact loads (inner, outer) with their normals.
+struct RollerContacts {
+    radial_force: f64,
+    inner: (f64, [f64; 2]),
+    outer: (f64, [f64; 2]),
+}
+
+fn roller_contacts(
+    c: &Constants,
+    r: f64,
+    sin_cos: (f64, f64),
+    centrifugal: f64,
+    inner_centre: [f64; 2],
+    outer_centre: [f64; 2],
+) -> RollerContacts {
+    let (s, co) = sin_cos;
+    let p = [r * co, r * s];
+    let normal = |centre: [f64; 2]| {
+        let d = [p[0] - centre[0], p[1] - centre[1]];
+        let dist = (d[0] * d[0] + d[1] * d[1]).sqrt();
+        (dist, [d[0] / dist, d[1] / dist])
+    };
+    let (di, ni) = normal(inner_centre);
+    let (d_o, no) = normal(outer_centre);
+    let qi = hertz_load(c.contact_stiffness, c.inner_radius + c.roller_radius - di);
+    let qo = hertz_load(c.contact_stiffness, d_o + c.roller_radius - c.outer_radius);
+    let f = [qi * ni[0] - qo * no[0], qi * ni[1] - qo * no[1]];
+    RollerContacts {
+        radial_force: f[0] * co + f[1] * s + centrifugal - c.roller_mass * GRAVITY * s,
+        inner: (qi, ni),
+        outer: (qo, no),
+    }
+}
+
+/// Solves the radial position of one roller by bisection (the radial force falls with r).
+fn roller_radius(
+    c: &Constants,
+    sin_cos: (f64, f64),
+    orbital_speed: f64,
+    inner_centre: [f64; 2],
+    outer_centre: [f64; 2],
+) -> f64 {
+    let span = c.roller_radius * 0.05
+        + (inner_centre[0].hypot(inner_centre[1]))
+        + (outer_centre[0].hypot(outer_centre[1]));
+    let (mut lo, mut hi) = (c.pitch_radius - span, c.pitch_radius + span);
+    let force = |r: f64| {
+        let centrifugal = c.roller_mass * r * orbital_speed * orbital_speed;
+        roller_contacts(c, r, sin_cos, centrifugal, inner_centre, outer_centre).radial_force
+    };
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if force(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// Ring force residuals [N] for ring coordinates x = (y_o, z_o, y_r, z_r); fills `radii`.
+fn residual(
+    c: &Constants,
+    inputs: &Inputs,
+    angles: &[(f64, f64)],
+    orbital_speed: f64,
+    static_wheel_load: f64,
+    x: &Vector4<f64>,
+    radii: &mut [f64],
+) -> Vector4<f64> {
+    let outer_centre = [x[0], x[1]];
+    let inner_centre = [x[2], x[3]];
+    let mut outer = [0.0f64; 2];
+    let mut inner = [0.0f64; 2];
+    for (j, &sc) in angles.iter().enumerate() {
+        let r = roller_radius(c, sc, orbital_speed, inner_centre, outer_centre);
+        radii[j] = r;
+        let centrifugal = c.roller_mass * r * orbital_speed * orbital_speed;
+        let contacts = roller_contacts(c, r, sc, centrifugal, inner_centre, outer_centre);
+        let (qo, no) = contacts.outer;
+        let (qi, ni) = contacts.inner;
+        outer[0] += qo * no[0];
+        outer[1] += qo * no[1];
+        inner[0] -= qi * ni[0];
+        inner[1] -= qi * ni[1];
+    }
+    let support = [
+        -c.support_stiffness * (x[0] - inputs.frame_displacement[0]),
+        -c.support_stiffness * (x[1] - inputs.frame_displacement[1]),
+    ];
+    Vector4::new(
+        outer[0] + support[0],
+        outer[1] + support[1] - c.outer_mass * GRAVITY - inputs.car_body_load,
+        inner[0],
+        inner[1] + static_wheel_load - c.inner_mass * GRAVITY,
+    )
+}
+
+impl Model {
+    /// Places the model in its quasi-static equilibrium (see the module documentation).
+    pub(super) fn settle(&mut self) -> Result<(), ModelError> {
+        let c = self.constants.clone();
+        let inputs = self.inputs;
+        let n = c.layout.n;
+        let p0 = self.derived.static_wheel_load;
+        let (orbital_speed, spin_rate) = c.kinematic_speeds(inputs.shaft_speed);
+        let mut angles = [(0.0, 0.0); MAX_ROLLERS];
+        let step = std::f64::consts::TAU / n as f64;
+        let first = self.parameters.first_roller_azimuth;
+        for (j, a) in angles.iter_mut().enumerate().take(n) {
+            *a = (first + step * j as f64).sin_cos();
+        }
+        let angles = &angles[..n];
+        let mut radii = [0.0f64; MAX_ROLLERS];
+
+        // Initial guess: support deflection of the load balance, inner ring raised by the
+        // Stribeck deflection at the load-zone centre (MODEL.md §11).
+        let total_weight = (c.outer_mass + c.inner_mass + n as f64 * c.roller_mass) * GRAVITY;
+        let support_z = inputs.frame_displacement[1]
+            + (p0 - inputs.car_body_load - total_weight) / c.support_stiffness;
+        let radial_load = (p0 - c.inner_mass * GRAVITY).abs();
+        let q_max = 4.08 * radial_load / n as f64;
+        let approach =
+            2.0 * (q_max / c.contact_stiffness).powf(0.9) + 0.5 * self.derived.radial_clearance;
+        let mut x = Vector4::new(
+            inputs.frame_displacement[0],
+            support_z,
+            inputs.frame_displacement[0],
+            support_z + approach.copysign(p0 - c.inner_mass * GRAVITY),
+        );
+
+        let scale = p0.max(inputs.car_body_load).max(total_weight);
+        let tolerance = 1e-10 * scale;
+        let mut r = residual(&c, &inputs, angles, orbital_speed, p0, &x, &mut radii);
+        let mut iterations = 0;
+        while r.amax() > tolerance {
+            if iterations == MAX_NEWTON_ITERATIONS {
+                return Err(ModelError::EquilibriumFailed {
+                    iterations,
+                    residual: r.amax(),
+                });
+            }
+            iterations += 1;
+            let mut jacobian = Matrix4::zeros();
+            let h = 1e-10;
+            for k in 0..4 {
+                let mut xk = x;
+                xk[k] += h;
+                let rk = residual(&c, &inputs, angles, orbital_speed, p0, &xk, &mut radii);
+                jacobian.set_column(k, &((rk - r) / h));
+            }
+            let Some(dx) = jacobian.lu().solve(&(-r)) else {
+                return Err(ModelError::EquilibriumFailed {
+                    iterations,
+                    residual: r.amax(),
+                });
+            };
+            // Backtracking: halve the step until the residual falls.
+            let mut t = 1.0;
+            let limit = c.roller_radius * 1e-3;
+            let dx_max = dx.amax();
+            if dx_max > limit {
+                t = limit / dx_max;
+            }
+            let mut accepted = false;
+            for _ in 0..40 {
+                let trial = x + dx * t;
+                let rt = residual(&c, &inputs, angles, orbital_speed, p0, &trial, &mut radii);
+                if rt.amax() < r.amax() {
+                    x = trial;
+                    r = rt;
+                    accepted = true;
+                    break;
+                }
+                t *= 0.5;
+            }
+            if !accepted {
+                // No further descent possible at this precision.
+                break;
+            }
+        }
+        if r.amax() > 1e-6 * scale {
+            return Err(ModelError::EquilibriumFailed {
+                iterations,
+                residual: r.amax(),
+            });
+        }
+        // Final roller radii for the accepted ring position.
+        residual(&c, &inputs, angles, orbital_speed, p0, &x, &mut radii);
+
+        let l = c.layout;
+        let y = &mut self.state;
+        y.iter_mut().for_each(|v| *v = 0.0);
+        y[OUTER_Y] = x[0];
+        y[OUTER_Z] = x[1];
+        y[INNER_Y] = x[2];
+        y[INNER_Z] = x[3];
+        for j in 0..n {
+            let theta = first + step * j as f64;
+            y[l.radius(j)] = radii[j];
+            y[l.azimuth(j)] = theta;
+            y[l.orbital_rate(j)] = orbital_speed;
+            y[l.spin(j)] = theta;
+            y[l.spin_rate(j)] = spin_rate;
+        }
+        debug_assert_eq!(RING_STATES + 6 * n, y.len());
+        self.reference_z = x[3];
+        debug_assert!((wheel_rail_force(c.wheel_rail_bracket(x[3], x[3])) - p0).abs() < 1e-6 * p0);
+        Ok(())
+    }
+}

@@ -1,1 +1,80 @@
-//! (filled in by the dynamics commits)
+//! Classical fourth-order Runge–Kutta with a fixed step, on preallocated buffers.
+
+/// Scratch buffers for one RK4 step, made once at initialization: a step allocates nothing.
+#[derive(Debug, Clone, Default)]
+pub struct Rk4Workspace {
+    k1: Vec<f64>,
+    k2: Vec<f64>,
+    k3: Vec<f64>,
+    k4: Vec<f64>,
+    stage: Vec<f64>,
+}
+
+impl Rk4Workspace {
+    /// Buffers for a state of `len` values.
+    pub fn new(len: usize) -> Self {
+        Rk4Workspace {
+            k1: vec![0.0; len],
+            k2: vec![0.0; len],
+            k3: vec![0.0; len],
+            k4: vec![0.0; len],
+            stage: vec![0.0; len],
+        }
+    }
+}
+
+/// One classical RK4 step of size `h` for ẏ = f(y), in place:
+/// y ← y + h/6 (k1 + 2 k2 + 2 k3 + k4). `f(y, dy)` writes the derivative of `y` into `dy`.
+pub fn rk4_step<F>(y: &mut [f64], h: f64, work: &mut Rk4Workspace, mut f: F)
+where
+    F: FnMut(&[f64], &mut [f64]),
+{
+    let Rk4Workspace {
+        k1,
+        k2,
+        k3,
+        k4,
+        stage,
+    } = work;
+    f(y, k1);
+    for ((s, &y), &k) in stage.iter_mut().zip(y.iter()).zip(k1.iter()) {
+        *s = y + 0.5 * h * k;
+    }
+    f(stage, k2);
+    for ((s, &y), &k) in stage.iter_mut().zip(y.iter()).zip(k2.iter()) {
+        *s = y + 0.5 * h * k;
+    }
+    f(stage, k3);
+    for ((s, &y), &k) in stage.iter_mut().zip(y.iter()).zip(k3.iter()) {
+        *s = y + h * k;
+    }
+    f(stage, k4);
+    let sixth = h / 6.0;
+    for (i, y) in y.iter_mut().enumerate() {
+        *y += sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Harmonic oscillator: the one-step error of RK4 is O(h⁵), the global error O(h⁴).
+    #[test]
+    fn fourth_order_on_an_oscillator() {
+        let run = |h: f64| {
+            let mut y = [1.0, 0.0];
+            let mut work = Rk4Workspace::new(2);
+            let steps = (1.0 / h).round() as usize;
+            for _ in 0..steps {
+                rk4_step(&mut y, h, &mut work, |y, dy| {
+                    dy[0] = y[1];
+                    dy[1] = -y[0];
+                });
+            }
+            (y[0] - 1f64.cos()).abs()
+        };
+        let ratio = run(0.02) / run(0.01);
+        assert!((ratio - 16.0).abs() < 0.5, "{ratio}");
+    }
+}

@@ -13,7 +13,7 @@ mod frequencies;
 mod integrator;
 mod parameters;
 
-pub use dynamics::{Model, Outputs, RingMotion};
+pub use dynamics::{Model, ModelSnapshot, Outputs, RingMotion, RollerState};
 pub use error::ModelError;
 pub use frequencies::Frequencies;
 pub use parameters::{Derived, Inputs, MAX_ROLLERS, Parameters};

@@ -1,0 +1,287 @@
+//! Physics tests of the safe model (no FFI): closed forms, invariants and convergence
+//! (MODEL.md §11). Each runs for Table 1 and for a second bearing that is not Table 1, so
+//! nothing can be tuned to the paper's numbers.
+
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+use axle_box_bearing::model::{Frequencies, Inputs, Model, Parameters};
+
+const G: f64 = 9.81;
+
+/// The two bearings every test runs on: Table 1 at 1590 rpm, and a smaller 14-roller bearing
+/// (d_b = 20 mm, d_ri = 120 mm, d_ro = 160 mm, l = 36 mm, lighter masses) at 2100 rpm under a
+/// 12 kN car-body load.
+fn bearings() -> Vec<(&'static str, Parameters, Inputs)> {
+    let second = Parameters {
+        roller_count: 14,
+        roller_diameter: 0.020,
+        roller_length: 0.036,
+        inner_raceway_diameter: 0.120,
+        outer_raceway_diameter: 0.160,
+        roller_mass: 0.09,
+        inner_ring_mass: 600.0,
+        outer_ring_mass: 25.0,
+        wheel_radius: 0.46,
+        ..Parameters::default()
+    };
+    let second_inputs = Inputs {
+        shaft_speed: 2100.0 * PI / 30.0,
+        car_body_load: 12_000.0,
+        ..Inputs::default()
+    };
+    vec![
+        ("table1", Parameters::default(), Inputs::default()),
+        ("second", second, second_inputs),
+    ]
+}
+
+/// Static load distribution at zero clearance (Stribeck/Harris, line contact): the inner-race
+/// loads follow Q_max cos^(10/9)(θ − π/2) over the ±90° load zone, Q_max = 4.08 F_r / N_b within
+/// 2 %, and the ring forces balance the applied loads. Run at 1 rad/s so that the centrifugal
+/// force (≈ 98 N per roller at 1590 rpm) does not preload the outer contacts.
+#[test]
+fn static_load_distribution_follows_stribeck() {
+    for (name, parameters, mut inputs) in bearings() {
+        inputs.shaft_speed = 1.0;
+        let n = parameters.roller_count;
+        let model = Model::new(parameters.clone(), inputs).unwrap();
+        let out = model.outputs();
+        let derived = model.derived();
+        // Radial load through the bearing: what the wheel pushes beyond the wheelset's weight.
+        let radial_load = derived.static_wheel_load - parameters.inner_ring_mass * G;
+        let q_max = (0..n).map(|k| out.roller_inner_load[k]).fold(0.0, f64::max);
+        let stribeck = 4.08 * radial_load / n as f64;
+        println!("{name}: Q_max = {q_max:.1} N, 4.08 F_r/N_b = {stribeck:.1} N");
+        assert!((q_max / stribeck - 1.0).abs() < 0.02, "{name}");
+        let mut vertical = 0.0;
+        for k in 0..n {
+            let psi = out.roller_azimuth[k] - FRAC_PI_2;
+            let expected = if psi.cos() > 0.0 {
+                q_max * psi.cos().powf(10.0 / 9.0)
+            } else {
+                0.0
+            };
+            // Within 2 % of Q_max everywhere (the weight of the roller is the difference).
+            assert!(
+                (out.roller_inner_load[k] - expected).abs() < 0.02 * q_max,
+                "{name} roller {k}: {} vs {expected}",
+                out.roller_inner_load[k]
+            );
+            vertical += out.roller_inner_load[k] * out.roller_azimuth[k].sin();
+        }
+        assert!(
+            (vertical / radial_load - 1.0).abs() < 1e-3,
+            "{name}: vertical {vertical} vs {radial_load}"
+        );
+        // Inner ring: wheel force − weight − roller loads ≈ 0.
+        assert!(out.inner_ring.acceleration[1].abs() < 1e-3 * G);
+        assert!((out.wheel_rail_force / derived.static_wheel_load - 1.0).abs() < 1e-12);
+        for k in n..out.roller_inner_load.len() {
+            assert_eq!(out.roller_inner_load[k], 0.0);
+        }
+    }
+}
+
+/// At equilibrium P = P0 (to 0.1 %) and the ring accelerations at t = 0 are negligible: below
+/// 2e-3 g (the running bearing vibrates at ≈ 0.1–1 m/s², the residual is creep traction).
+#[test]
+fn equilibrium_start_has_no_transient() {
+    for (name, parameters, inputs) in bearings() {
+        let model = Model::new(parameters, inputs).unwrap();
+        let out = model.outputs();
+        let p0 = model.derived().static_wheel_load;
+        assert!((out.wheel_rail_force / p0 - 1.0).abs() < 1e-3, "{name}");
+        for a in out
+            .outer_ring
+            .acceleration
+            .iter()
+            .chain(out.inner_ring.acceleration.iter())
+        {
+            println!("{name}: a(0) = {a:.3e} m/s²");
+            assert!(a.abs() < 2e-3 * G, "{name}: {a}");
+        }
+        assert!(!out.wheel_rail_contact_lost);
+    }
+}
+
+/// Mean cage speed within 1 % of the kinematic value; in the load zone the roller spin relative
+/// to the cage within 1 % of the kinematic value r_m θ̇/r_b + θ̇.
+///
+/// Sign of the cage-speed difference (MODEL.md §11): the mean lies *above* the kinematic value.
+/// Outside the load zone a roller touches the outer race only; under the traction law it rolls
+/// on it, and gravity speeds it up on the way down as it does a cylinder rolling down a slope;
+/// it enters the load zone faster than kinematic, and the loaded inner contact slows it only
+/// through the small creep of Eq. 6. The test checks that the sign is positive and the size
+/// under 1 %.
+#[test]
+fn healthy_kinematics() {
+    for (name, parameters, inputs) in bearings() {
+        let n = parameters.roller_count;
+        let mut model = Model::new(parameters, inputs).unwrap();
+        let (kinematic, kinematic_spin) = model.kinematic_speeds();
+        // Let the rollers settle into their orbit for 0.1 s, then measure over 0.4 s.
+        model.advance(0.1).unwrap();
+        let start: Vec<f64> = (0..n).map(|j| model.roller(j).azimuth).collect();
+        let mut relative_spin = Vec::new();
+        let steps = 400;
+        for _ in 0..steps {
+            model.advance(1e-3).unwrap();
+            for j in 0..n {
+                let roller = model.roller(j);
+                let psi = (roller.azimuth - FRAC_PI_2).rem_euclid(TAU);
+                if !(PI / 6.0..TAU - PI / 6.0).contains(&psi) {
+                    relative_spin.push(roller.spin_rate - roller.orbital_rate);
+                }
+            }
+        }
+        let duration = steps as f64 * 1e-3;
+        let cage = (0..n)
+            .map(|j| (model.roller(j).azimuth - start[j]) / duration)
+            .sum::<f64>()
+            / n as f64;
+        let spin = relative_spin.iter().sum::<f64>() / relative_spin.len() as f64;
+        let kinematic_relative = kinematic_spin - kinematic;
+        println!(
+            "{name}: cage {cage:.4} rad/s vs kinematic {kinematic:.4} ({:+.3} %); relative spin \
+             {spin:.3} vs {kinematic_relative:.3} ({:+.3} %)",
+            (cage / kinematic - 1.0) * 100.0,
+            (spin / kinematic_relative - 1.0) * 100.0
+        );
+        assert!(
+            cage > kinematic,
+            "{name}: the mean cage speed lies above kinematic"
+        );
+        assert!((cage / kinematic - 1.0).abs() < 0.01, "{name}");
+        assert!((spin / kinematic_relative - 1.0).abs() < 0.01, "{name}");
+    }
+}
+
+/// The characteristic-frequency outputs equal the closed forms of MODEL.md §10, written out
+/// here independently of the model's own formulas.
+#[test]
+fn characteristic_frequencies_equal_closed_forms() {
+    for (name, parameters, inputs) in bearings() {
+        let model = Model::new(parameters.clone(), inputs).unwrap();
+        let f: Frequencies = model.outputs().frequencies;
+        let n_b = parameters.roller_count as f64;
+        let d_b = parameters.roller_diameter;
+        let (d_ri, d_ro) = (
+            parameters.inner_raceway_diameter,
+            parameters.outer_raceway_diameter,
+        );
+        let d = (d_ri + d_ro) / 2.0;
+        let f_w = inputs.shaft_speed * 30.0 / PI / 60.0;
+        let f_c = f_w / 2.0 * (1.0 - d_b / d);
+        let expect = [
+            (f.shaft, f_w),
+            (f.cage, f_c),
+            (f.varying_compliance, f_w * (d_ri / 2.0) * n_b / (d / 1.0)),
+            (f.outer_race_pass, n_b * f_c),
+            (f.inner_race_pass, n_b * (f_w - f_c)),
+            (
+                f.roller_spin,
+                f_w * d / (2.0 * d_b) * (1.0 - (d_b / d).powi(2)),
+            ),
+        ];
+        for (got, want) in expect {
+            assert!((got / want - 1.0).abs() < 1e-9, "{name}: {got} vs {want}");
+        }
+    }
+}
+
+/// Classical RK4 on the full model: halving the substep divides the error by ≈ 16.
+/// Errors of runs over 2 ms at h = 2, 1, 0.5 µs against a 0.125 µs reference, on the
+/// outer-ring acceleration and the whole state.
+#[test]
+fn rk4_converges_at_fourth_order() {
+    for (name, parameters, inputs) in bearings() {
+        let run = |h: f64| {
+            let p = Parameters {
+                substep_size: h,
+                ..parameters.clone()
+            };
+            let mut model = Model::new(p, inputs).unwrap();
+            model.advance(2e-3).unwrap();
+            model.state().to_vec()
+        };
+        let reference = run(0.125e-6);
+        let error = |h: f64| {
+            let y = run(h);
+            // Scale each component by its magnitude in the reference (floor for zeros).
+            y.iter()
+                .zip(&reference)
+                .map(|(a, b)| ((a - b) / b.abs().max(1e-6)).abs())
+                .fold(0.0, f64::max)
+        };
+        let errors: Vec<f64> = [2e-6, 1e-6, 0.5e-6].iter().map(|&h| error(h)).collect();
+        let ratios = [errors[0] / errors[1], errors[1] / errors[2]];
+        println!("{name}: errors {errors:?}, ratios {ratios:?}");
+        for r in ratios {
+            assert!((12.0..20.0).contains(&r), "{name}: ratio {r}");
+        }
+    }
+}
+
+/// 2 s of a healthy run: finite state, rollers never interpenetrate (the roller–roller contact
+/// keeps any overlap at the Hertz-deflection scale, under 10 µm), the wheel stays on the rail.
+#[test]
+fn two_seconds_healthy_run_is_sound() {
+    for (name, parameters, inputs) in bearings() {
+        let n = parameters.roller_count;
+        let mut model = Model::new(parameters, inputs).unwrap();
+        let mut minimum_gap = f64::INFINITY;
+        for _ in 0..2000 {
+            model.advance(1e-3).unwrap();
+            let out = model.outputs();
+            minimum_gap = minimum_gap.min(out.minimum_roller_gap);
+            assert!(!out.wheel_rail_contact_lost);
+        }
+        assert!(model.state().iter().all(|v| v.is_finite()));
+        println!("{name}: minimum roller gap over 2 s {minimum_gap:.3e} m");
+        assert!(minimum_gap > -1e-5, "{name}: {minimum_gap}");
+        // Rollers keep their order around the orbit.
+        let mut angles: Vec<f64> = (0..n).map(|j| model.roller(j).azimuth).collect();
+        let first = angles[0];
+        for a in angles.iter_mut() {
+            *a = (*a - first).rem_euclid(TAU);
+        }
+        assert!(angles.windows(2).all(|w| w[0] < w[1]), "{name}: {angles:?}");
+        assert_eq!(model.contact_loss_count(), 0);
+    }
+}
+
+/// With traction and all damping off and constant inputs the system is conservative, and the
+/// energy (kinetic + Hertz + support + wheel–rail + gravity + car-body load) must stay bounded:
+/// over 2 s it never rises (beyond 1e-7 of the roller set's kinetic energy) and falls by less
+/// than 1e-4 of it. Classical RK4 is slightly dissipative on the stiff contact modes
+/// (ω ≈ 1e5 rad/s, ω h ≈ 0.1); the loss measured here falls as h⁴ (3.1e-3, 9.1e-5, 8.6e-6 J
+/// over 0.5 s for h = 2, 1, 0.5 µs, Table 1).
+#[test]
+fn energy_is_bounded_without_traction_and_damping() {
+    for (name, parameters, inputs) in bearings() {
+        let p = Parameters {
+            traction_enabled: false,
+            contact_damping: 0.0,
+            support_damping: 0.0,
+            ..parameters
+        };
+        let mut model = Model::new(p.clone(), inputs).unwrap();
+        let e0 = model.energy();
+        let (orbital, spin) = model.kinematic_speeds();
+        let r_m = model.derived().pitch_radius;
+        let scale = p.roller_count as f64
+            * 0.5
+            * p.roller_mass
+            * ((r_m * orbital).powi(2) + 0.5 * (model.derived().roller_radius * spin).powi(2));
+        let (mut rise, mut fall): (f64, f64) = (0.0, 0.0);
+        for _ in 0..200 {
+            model.advance(1e-2).unwrap();
+            let de = model.energy() - e0;
+            rise = rise.max(de);
+            fall = fall.max(-de);
+        }
+        println!("{name}: energy rise {rise:.3e} J, fall {fall:.3e} J of {scale:.3e} J");
+        assert!(rise < 1e-7 * scale, "{name}: rise {rise}");
+        assert!(fall < 1e-4 * scale, "{name}: fall {fall}");
+    }
+}
