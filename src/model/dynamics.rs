@@ -26,6 +26,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::contact::{damped_normal_force, hertz_energy, traction_coefficient};
+use super::defects::{Defects, inner_race_angle, outer_race_angle, roller_angles};
 use super::error::ModelError;
 use super::frequencies::Frequencies;
 use super::integrator::{Rk4Workspace, rk4_step};
@@ -146,6 +147,7 @@ pub(super) struct Constants {
     /// P0^(2/3) [N^(2/3)].
     pub static_load_two_thirds: f64,
     pub traction: bool,
+    pub defects: Defects,
 }
 
 impl Constants {
@@ -170,6 +172,21 @@ impl Constants {
             wheel_rail_constant: derived.wheel_rail_constant,
             static_load_two_thirds: derived.static_wheel_load.powf(2.0 / 3.0),
             traction: parameters.traction_enabled,
+            defects: Defects {
+                outer: (parameters.outer_race_defect_width > 0.0).then_some((
+                    derived.outer_race_defect,
+                    parameters.outer_race_defect_position,
+                )),
+                inner: (parameters.inner_race_defect_width > 0.0).then_some((
+                    derived.inner_race_defect,
+                    parameters.inner_race_defect_position,
+                )),
+                roller: (parameters.roller_defect_width > 0.0).then_some((
+                    parameters.roller_defect_roller - 1,
+                    derived.roller_defect_outer,
+                    derived.roller_defect_inner,
+                )),
+            },
         }
     }
 
@@ -195,6 +212,48 @@ pub(super) fn wheel_rail_force(bracket: f64) -> f64 {
     } else {
         0.0
     }
+}
+
+/// Deflection reduction and its rate at the inner contact of roller `j` from an inner-race
+/// defect (Eqs. 14–18) and a roller defect (Eqs. 19–24) [m, m/s].
+#[inline]
+fn inner_defect_reduction(c: &Constants, y: &[f64], j: usize, omega_i: f64) -> (f64, f64) {
+    let l = c.layout;
+    let mut total = (0.0, 0.0);
+    if let Some((shape, position)) = c.defects.inner {
+        let angle = inner_race_angle(y[l.azimuth(j)], y[INNER_ANGLE], position);
+        let (d, rate) = shape.reduction(angle, y[l.orbital_rate(j)] - omega_i);
+        total = (total.0 + d, total.1 + rate);
+    }
+    if let Some((roller, _, shape)) = c.defects.roller
+        && roller == j
+    {
+        let (_, angle) = roller_angles(y[l.spin(j)], y[l.azimuth(j)]);
+        let (d, rate) = shape.reduction(angle, y[l.spin_rate(j)] - y[l.orbital_rate(j)]);
+        total = (total.0 + d, total.1 + rate);
+    }
+    total
+}
+
+/// Deflection reduction and its rate at the outer contact of roller `j` from an outer-race
+/// defect and a roller defect [m, m/s].
+#[inline]
+fn outer_defect_reduction(c: &Constants, y: &[f64], j: usize) -> (f64, f64) {
+    let l = c.layout;
+    let mut total = (0.0, 0.0);
+    if let Some((shape, position)) = c.defects.outer {
+        let angle = outer_race_angle(y[l.azimuth(j)], position);
+        let (d, rate) = shape.reduction(angle, y[l.orbital_rate(j)]);
+        total = (total.0 + d, total.1 + rate);
+    }
+    if let Some((roller, shape, _)) = c.defects.roller
+        && roller == j
+    {
+        let (angle, _) = roller_angles(y[l.spin(j)], y[l.azimuth(j)]);
+        let (d, rate) = shape.reduction(angle, y[l.spin_rate(j)] - y[l.orbital_rate(j)]);
+        total = (total.0 + d, total.1 + rate);
+    }
+    total
 }
 
 /// Quantities recorded by a right-hand-side evaluation for the outputs.
@@ -295,11 +354,13 @@ pub(super) fn derivatives(
         let (dx, dz) = (px[j] - yr, pz[j] - zr);
         let dist = (dx * dx + dz * dz).sqrt();
         let (nx, nz) = (dx / dist, dz / dist);
-        let deflection = c.inner_radius + c.roller_radius - dist;
+        let (reduction, reduction_rate) = inner_defect_reduction(c, y, j, omega_i);
+        let deflection = c.inner_radius + c.roller_radius - dist - reduction;
         let mut inner_load = 0.0;
         if deflection > 0.0 {
             let (rvx, rvz) = (vyr - vx[j], vzr - vz[j]);
-            let rate = nx * rvx + nz * rvz; // δ̇_i = −n·(ṗ − ċ_r)
+            // δ̇_i = −n·(ṗ − ċ_r) − dδ_d/dt
+            let rate = nx * rvx + nz * rvz - reduction_rate;
             let load =
                 damped_normal_force(c.contact_stiffness, c.contact_damping, deflection, rate);
             inner_load = load;
@@ -323,11 +384,13 @@ pub(super) fn derivatives(
         let (dx, dz) = (px[j] - yo, pz[j] - zo);
         let dist = (dx * dx + dz * dz).sqrt();
         let (nx, nz) = (dx / dist, dz / dist);
-        let deflection = dist + c.roller_radius - c.outer_radius;
+        let (reduction, reduction_rate) = outer_defect_reduction(c, y, j);
+        let deflection = dist + c.roller_radius - c.outer_radius - reduction;
         let mut outer_load = 0.0;
         if deflection > 0.0 {
             let (rvx, rvz) = (vyo - vx[j], vzo - vz[j]);
-            let rate = -(nx * rvx + nz * rvz); // δ̇_o = n·(ṗ − ċ_o)
+            // δ̇_o = n·(ṗ − ċ_o) − dδ_d/dt
+            let rate = -(nx * rvx + nz * rvz) - reduction_rate;
             let load =
                 damped_normal_force(c.contact_stiffness, c.contact_damping, deflection, rate);
             outer_load = load;

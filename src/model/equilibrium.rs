@@ -18,6 +18,7 @@
 use nalgebra::{Matrix4, Vector4};
 
 use super::contact::hertz_load;
+use super::defects::{inner_race_angle, outer_race_angle, roller_angles};
 use super::dynamics::{
     Constants, INNER_Y, INNER_Z, Model, OUTER_Y, OUTER_Z, RING_STATES, wheel_rail_force,
 };
@@ -36,12 +37,13 @@ struct RollerContacts {
 
 fn roller_contacts(
     c: &Constants,
+    roller: &RollerAtRest,
     r: f64,
-    sin_cos: (f64, f64),
     centrifugal: f64,
     inner_centre: [f64; 2],
     outer_centre: [f64; 2],
 ) -> RollerContacts {
+    let sin_cos = roller.sin_cos;
     let (s, co) = sin_cos;
     let p = [r * co, r * s];
     let normal = |centre: [f64; 2]| {
@@ -51,8 +53,14 @@ fn roller_contacts(
     };
     let (di, ni) = normal(inner_centre);
     let (d_o, no) = normal(outer_centre);
-    let qi = hertz_load(c.contact_stiffness, c.inner_radius + c.roller_radius - di);
-    let qo = hertz_load(c.contact_stiffness, d_o + c.roller_radius - c.outer_radius);
+    let qi = hertz_load(
+        c.contact_stiffness,
+        c.inner_radius + c.roller_radius - di - roller.inner_reduction,
+    );
+    let qo = hertz_load(
+        c.contact_stiffness,
+        d_o + c.roller_radius - c.outer_radius - roller.outer_reduction,
+    );
     let f = [qi * ni[0] - qo * no[0], qi * ni[1] - qo * no[1]];
     RollerContacts {
         radial_force: f[0] * co + f[1] * s + centrifugal - c.roller_mass * GRAVITY * s,
@@ -61,10 +69,44 @@ fn roller_contacts(
     }
 }
 
+/// A roller at t = 0: (sin θ, cos θ) and the defect reductions of its inner and outer
+/// deflections [m] (Eqs. 14–24 at θ_i = 0 and η = 0).
+#[derive(Debug, Clone, Copy, Default)]
+struct RollerAtRest {
+    sin_cos: (f64, f64),
+    inner_reduction: f64,
+    outer_reduction: f64,
+}
+
+impl RollerAtRest {
+    fn new(c: &Constants, j: usize, azimuth: f64) -> Self {
+        let mut roller = RollerAtRest {
+            sin_cos: azimuth.sin_cos(),
+            ..Default::default()
+        };
+        if let Some((shape, position)) = c.defects.outer {
+            roller.outer_reduction += shape.reduction(outer_race_angle(azimuth, position), 0.0).0;
+        }
+        if let Some((shape, position)) = c.defects.inner {
+            roller.inner_reduction += shape
+                .reduction(inner_race_angle(azimuth, 0.0, position), 0.0)
+                .0;
+        }
+        if let Some((k, outer, inner)) = c.defects.roller
+            && k == j
+        {
+            let (eta_outer, eta_inner) = roller_angles(azimuth, azimuth);
+            roller.outer_reduction += outer.reduction(eta_outer, 0.0).0;
+            roller.inner_reduction += inner.reduction(eta_inner, 0.0).0;
+        }
+        roller
+    }
+}
+
 /// Solves the radial position of one roller by bisection (the radial force falls with r).
 fn roller_radius(
     c: &Constants,
-    sin_cos: (f64, f64),
+    roller: &RollerAtRest,
     orbital_speed: f64,
     inner_centre: [f64; 2],
     outer_centre: [f64; 2],
@@ -75,7 +117,7 @@ fn roller_radius(
     let (mut lo, mut hi) = (c.pitch_radius - span, c.pitch_radius + span);
     let force = |r: f64| {
         let centrifugal = c.roller_mass * r * orbital_speed * orbital_speed;
-        roller_contacts(c, r, sin_cos, centrifugal, inner_centre, outer_centre).radial_force
+        roller_contacts(c, roller, r, centrifugal, inner_centre, outer_centre).radial_force
     };
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
@@ -95,7 +137,7 @@ fn roller_radius(
 fn residual(
     c: &Constants,
     inputs: &Inputs,
-    angles: &[(f64, f64)],
+    rollers: &[RollerAtRest],
     orbital_speed: f64,
     static_wheel_load: f64,
     x: &Vector4<f64>,
@@ -105,11 +147,11 @@ fn residual(
     let inner_centre = [x[2], x[3]];
     let mut outer = [0.0f64; 2];
     let mut inner = [0.0f64; 2];
-    for (j, &sc) in angles.iter().enumerate() {
-        let r = roller_radius(c, sc, orbital_speed, inner_centre, outer_centre);
+    for (j, roller) in rollers.iter().enumerate() {
+        let r = roller_radius(c, roller, orbital_speed, inner_centre, outer_centre);
         radii[j] = r;
         let centrifugal = c.roller_mass * r * orbital_speed * orbital_speed;
-        let contacts = roller_contacts(c, r, sc, centrifugal, inner_centre, outer_centre);
+        let contacts = roller_contacts(c, roller, r, centrifugal, inner_centre, outer_centre);
         let (qo, no) = contacts.outer;
         let (qi, ni) = contacts.inner;
         outer[0] += qo * no[0];
@@ -137,13 +179,13 @@ impl Model {
         let n = c.layout.n;
         let p0 = self.derived.static_wheel_load;
         let (orbital_speed, spin_rate) = c.kinematic_speeds(inputs.shaft_speed);
-        let mut angles = [(0.0, 0.0); MAX_ROLLERS];
+        let mut rollers = [RollerAtRest::default(); MAX_ROLLERS];
         let step = std::f64::consts::TAU / n as f64;
         let first = self.parameters.first_roller_azimuth;
-        for (j, a) in angles.iter_mut().enumerate().take(n) {
-            *a = (first + step * j as f64).sin_cos();
+        for (j, roller) in rollers.iter_mut().enumerate().take(n) {
+            *roller = RollerAtRest::new(&c, j, first + step * j as f64);
         }
-        let angles = &angles[..n];
+        let angles = &rollers[..n];
         let mut radii = [0.0f64; MAX_ROLLERS];
 
         // Initial guess: support deflection of the load balance, inner ring raised by the

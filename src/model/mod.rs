@@ -6,6 +6,7 @@
 #![forbid(unsafe_code)]
 
 mod contact;
+mod defects;
 mod dynamics;
 mod equilibrium;
 mod error;
@@ -13,6 +14,7 @@ mod frequencies;
 mod integrator;
 mod parameters;
 
+pub use defects::DefectShape;
 pub use dynamics::{Model, ModelSnapshot, Outputs, RingMotion, RollerState};
 pub use error::ModelError;
 pub use frequencies::Frequencies;

@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::defects::{DefectShape, race_defect, roller_defect};
 use super::error::ModelError;
 
 /// The largest roller count the interface supports (`roller[k].*` outputs exist for k = 1..=40).
@@ -69,6 +70,20 @@ pub struct Parameters {
     /// Azimuth θ_1 of roller 1 at t = 0, from +Y towards +Z [rad]; roller j sits at
     /// θ_1 + 2π(j−1)/N_b. The default π/2 puts roller 1 at the centre of the load zone.
     pub first_roller_azimuth: f64,
+    /// Width W_d of the outer-race defect [m]; 0 = no defect (Eqs. 14–18).
+    pub outer_race_defect_width: f64,
+    /// Angular position φ0 where the outer-race defect zone starts, from +Y towards +Z [rad];
+    /// the zone extends towards +θ. Fixed in space.
+    pub outer_race_defect_position: f64,
+    /// Width W_d of the inner-race defect [m]; 0 = no defect.
+    pub inner_race_defect_width: f64,
+    /// Angular position φ0 of the inner-race defect zone at t = 0 [rad]; it turns with the
+    /// shaft.
+    pub inner_race_defect_position: f64,
+    /// Width W_d of the roller defect [m]; 0 = no defect (Eqs. 19–24).
+    pub roller_defect_width: f64,
+    /// Which roller carries the defect, 1-based.
+    pub roller_defect_roller: usize,
 }
 
 impl Default for Parameters {
@@ -94,6 +109,12 @@ impl Default for Parameters {
             static_wheel_load_override: 0.0,
             traction_enabled: true,
             first_roller_azimuth: std::f64::consts::FRAC_PI_2,
+            outer_race_defect_width: 0.0,
+            outer_race_defect_position: std::f64::consts::FRAC_PI_2,
+            inner_race_defect_width: 0.0,
+            inner_race_defect_position: std::f64::consts::FRAC_PI_2,
+            roller_defect_width: 0.0,
+            roller_defect_roller: 1,
         }
     }
 }
@@ -194,6 +215,14 @@ pub struct Derived {
     pub roller_inertia: f64,
     /// Largest stable RK4 substep for the contact stiffness at these loads [s].
     pub stable_substep: f64,
+    /// Outer-race defect: depth H (Eq. 16) and extent φ_d = W_d/R_o (Eq. 17); zero if none.
+    pub outer_race_defect: DefectShape,
+    /// Inner-race defect: depth H (Eq. 16) and extent φ_d = W_d/R_i (Eq. 17); zero if none.
+    pub inner_race_defect: DefectShape,
+    /// Roller defect against the outer race: H (Eq. 21), φ_d = W_d/r_b (Eq. 23); zero if none.
+    pub roller_defect_outer: DefectShape,
+    /// Roller defect against the inner race: H (Eq. 22), φ_d = W_d/r_b; zero if none.
+    pub roller_defect_inner: DefectShape,
 }
 
 /// Palmgren's line-contact stiffness K_c [N/m^(10/9)] for a roller of length `length` [m],
@@ -317,7 +346,33 @@ impl Parameters {
             ));
         }
 
+        let none = DefectShape {
+            depth: 0.0,
+            extent: 0.0,
+        };
+        let race = |width: f64, radius: f64| {
+            if width > 0.0 {
+                race_defect(roller_radius, radius, width)
+            } else {
+                none
+            }
+        };
+        let (roller_defect_outer, roller_defect_inner) = if self.roller_defect_width > 0.0 {
+            roller_defect(
+                roller_radius,
+                inner_radius,
+                outer_radius,
+                self.roller_defect_width,
+            )
+        } else {
+            (none, none)
+        };
+
         Ok(Derived {
+            outer_race_defect: race(self.outer_race_defect_width, outer_radius),
+            inner_race_defect: race(self.inner_race_defect_width, inner_radius),
+            roller_defect_outer,
+            roller_defect_inner,
             roller_radius,
             inner_radius,
             outer_radius,
@@ -387,6 +442,44 @@ impl Parameters {
                 "firstRollerAzimuth",
                 self.first_roller_azimuth,
                 "must be finite".into(),
+            ));
+        }
+        for (name, width) in [
+            ("outerRaceDefect.width", self.outer_race_defect_width),
+            ("innerRaceDefect.width", self.inner_race_defect_width),
+            ("rollerDefect.width", self.roller_defect_width),
+        ] {
+            if !width.is_finite() || width < 0.0 || width >= self.roller_diameter {
+                return Err(invalid(
+                    name,
+                    width,
+                    format!(
+                        "must be finite, >= 0 (0 = no defect) and smaller than the roller \
+                         diameter {} m (the chord depth of Eqs. 16, 21-22 needs W_d < d_b)",
+                        self.roller_diameter
+                    ),
+                ));
+            }
+        }
+        for (name, angle) in [
+            (
+                "outerRaceDefect.angularPosition",
+                self.outer_race_defect_position,
+            ),
+            (
+                "innerRaceDefect.angularPosition",
+                self.inner_race_defect_position,
+            ),
+        ] {
+            if !angle.is_finite() {
+                return Err(invalid(name, angle, "must be finite".into()));
+            }
+        }
+        if !(1..=n).contains(&self.roller_defect_roller) {
+            return Err(invalid(
+                "rollerDefect.roller",
+                self.roller_defect_roller as f64,
+                format!("must lie in 1..=rollerCount ({n})"),
             ));
         }
         if self.outer_raceway_diameter <= self.inner_raceway_diameter {
@@ -491,6 +584,48 @@ mod tests {
                     ..Default::default()
                 },
                 "substepSize",
+            ),
+            (
+                Parameters {
+                    outer_race_defect_width: 0.026,
+                    ..Default::default()
+                },
+                "outerRaceDefect.width",
+            ),
+            (
+                Parameters {
+                    inner_race_defect_width: -1e-3,
+                    ..Default::default()
+                },
+                "innerRaceDefect.width",
+            ),
+            (
+                Parameters {
+                    roller_defect_width: f64::INFINITY,
+                    ..Default::default()
+                },
+                "rollerDefect.width",
+            ),
+            (
+                Parameters {
+                    roller_defect_roller: 18,
+                    ..Default::default()
+                },
+                "rollerDefect.roller",
+            ),
+            (
+                Parameters {
+                    roller_defect_roller: 0,
+                    ..Default::default()
+                },
+                "rollerDefect.roller",
+            ),
+            (
+                Parameters {
+                    outer_race_defect_position: f64::NAN,
+                    ..Default::default()
+                },
+                "outerRaceDefect.angularPosition",
             ),
             (
                 Parameters {

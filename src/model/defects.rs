@@ -1,0 +1,174 @@
+//! Local defects on the outer race, the inner race and one roller (Eqs. 14–24, MODEL.md §6).
+//!
+//! A defect of width W_d reduces the deflection of the contact that crosses it by
+//! δ_d = H sin(π φ/φ_d) for 0 ≤ φ ≤ φ_d (Eqs. 14–15, 19–20), φ the angle into the defect zone.
+//! Angles follow MODEL.md §1 (from +Y towards +Z); the zone starts at its angular position and
+//! extends in the +θ direction. The angle into the zone is taken with `rem_euclid` of the
+//! difference, so it never goes negative (the paper's Eq. 18, a difference of two `mod`s, can).
+
+use serde::{Deserialize, Serialize};
+
+/// The geometry of one defect as it acts on one contact.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct DefectShape {
+    /// Maximal additional deflection H [m] (Eqs. 16, 21, 22).
+    pub depth: f64,
+    /// Angular extent φ_d of the zone [rad] (Eqs. 17, 23).
+    pub extent: f64,
+}
+
+impl DefectShape {
+    /// Deflection reduction δ_d [m] and its rate dδ_d/dt [m/s] for the angle into the zone
+    /// `angle` ∈ [0, 2π) and its rate `rate` [rad/s] (Eqs. 15 and 20).
+    #[inline]
+    pub fn reduction(&self, angle: f64, rate: f64) -> (f64, f64) {
+        if angle <= self.extent {
+            let k = std::f64::consts::PI / self.extent;
+            let (s, c) = (k * angle).sin_cos();
+            (self.depth * s, self.depth * k * c * rate)
+        } else {
+            (0.0, 0.0)
+        }
+    }
+}
+
+/// Chord depth r − sqrt(r² − (W/2)²) of a circle of radius r under a flat of width W [m].
+pub fn chord_depth(radius: f64, width: f64) -> f64 {
+    let half = width / 2.0;
+    radius - (radius * radius - half * half).sqrt()
+}
+
+/// A race defect (Eqs. 16–17): H = r_b − sqrt(r_b² − (W_d/2)²), φ_d = W_d / R_race.
+pub fn race_defect(roller_radius: f64, race_radius: f64, width: f64) -> DefectShape {
+    DefectShape {
+        depth: chord_depth(roller_radius, width),
+        extent: width / race_radius,
+    }
+}
+
+/// A roller defect as it meets the outer race (Eq. 21: H = H_ro − H_o) and the inner race
+/// (Eq. 22: H = H_ri + H_i); φ_d = W_d / r_b (Eq. 23). Returns (outer, inner).
+pub fn roller_defect(
+    roller_radius: f64,
+    inner_radius: f64,
+    outer_radius: f64,
+    width: f64,
+) -> (DefectShape, DefectShape) {
+    let extent = width / roller_radius;
+    let on_roller = chord_depth(roller_radius, width);
+    (
+        DefectShape {
+            depth: on_roller - chord_depth(outer_radius, width),
+            extent,
+        },
+        DefectShape {
+            depth: on_roller + chord_depth(inner_radius, width),
+            extent,
+        },
+    )
+}
+
+/// The defects of a bearing, as used by the equations of motion.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Defects {
+    /// Outer-race defect and its angular position φ0 (fixed in space) [rad].
+    pub outer: Option<(DefectShape, f64)>,
+    /// Inner-race defect and its angular position φ0 on the ring at θ_i = 0 [rad].
+    pub inner: Option<(DefectShape, f64)>,
+    /// Roller defect: roller index (0-based), shape at the outer and at the inner race.
+    pub roller: Option<(usize, DefectShape, DefectShape)>,
+}
+
+/// Angle into an outer-race defect zone: rem_euclid(θ_j − φ0, 2π) (Eq. 18, corrected).
+#[inline]
+pub fn outer_race_angle(azimuth: f64, position: f64) -> f64 {
+    (azimuth - position).rem_euclid(std::f64::consts::TAU)
+}
+
+/// Angle into an inner-race defect zone: rem_euclid(θ_j − θ_i − φ0, 2π) (Eq. 18, corrected).
+#[inline]
+pub fn inner_race_angle(azimuth: f64, ring_angle: f64, position: f64) -> f64 {
+    (azimuth - ring_angle - position).rem_euclid(std::f64::consts::TAU)
+}
+
+/// Angles into a roller defect at the outer and the inner contact (Eq. 24, corrected): the spin
+/// angle relative to the roller's azimuth frame η = φ − θ; the outer contact faces e_r
+/// (η ≡ 0), the inner one −e_r (η ≡ π).
+#[inline]
+pub fn roller_angles(spin: f64, azimuth: f64) -> (f64, f64) {
+    let eta = spin - azimuth;
+    (
+        eta.rem_euclid(std::f64::consts::TAU),
+        (eta + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::TAU;
+
+    /// Zero outside the zone, H sin(π φ/φ_d) inside, continuous at wrap-around of the angle.
+    #[test]
+    fn excitation_shape() {
+        let shape = race_defect(0.013, 0.108, 3.132e-3);
+        // Eq. 16 for Table 1: H = 13 − sqrt(13² − 1.566²) mm = 94.7 µm; φ_d = 3.132/108.
+        assert!((shape.depth - 9.4659e-5).abs() < 1e-8, "{}", shape.depth);
+        assert!((shape.extent - 3.132e-3 / 0.108).abs() < 1e-15);
+        let position = 0.5;
+        for k in 0..1000 {
+            let theta = position + shape.extent * (k as f64 / 999.0);
+            let (d, _) = shape.reduction(outer_race_angle(theta, position), 0.0);
+            let expected =
+                shape.depth * (std::f64::consts::PI * (theta - position) / shape.extent).sin();
+            assert!((d - expected).abs() < 1e-12 * shape.depth.max(1.0));
+        }
+        for theta in [
+            position - 0.1,
+            position + shape.extent * 1.001,
+            position + 3.0,
+        ] {
+            assert_eq!(
+                shape.reduction(outer_race_angle(theta, position), 0.0).0,
+                0.0
+            );
+        }
+        // A defect at φ0 = 0: the angle wraps from just below 2π to just above 0; the
+        // reduction is ≈ 0 on both sides (continuous), exactly 0 just before.
+        let before = shape.reduction(outer_race_angle(TAU - 1e-9, 0.0), 0.0).0;
+        let after = shape.reduction(outer_race_angle(TAU + 1e-9, 0.0), 0.0).0;
+        assert_eq!(before, 0.0);
+        assert!(after < 1e-9 * shape.depth / shape.extent * 4.0);
+        // The same with θ unwrapped over many turns, and negative.
+        let (d1, _) = shape.reduction(outer_race_angle(7.0 * TAU + 0.01, 0.0), 0.0);
+        let (d2, _) = shape.reduction(outer_race_angle(-3.0 * TAU + 0.01, 0.0), 0.0);
+        assert!((d1 - d2).abs() < 1e-12);
+        assert!(d1 > 0.0);
+    }
+
+    /// The rate is the time derivative of the reduction along φ(t) = φ̇ t.
+    #[test]
+    fn reduction_rate_is_its_derivative() {
+        let shape = race_defect(0.013, 0.108, 3.132e-3);
+        let (rate, h) = (72.0, 1e-9);
+        let phi = shape.extent * 0.3;
+        let (_, d_dt) = shape.reduction(phi, rate);
+        let numeric = (shape.reduction(phi + rate * h, 0.0).0
+            - shape.reduction(phi - rate * h, 0.0).0)
+            / (2.0 * h);
+        assert!((d_dt / numeric - 1.0).abs() < 1e-6);
+    }
+
+    /// Eqs. 21–22: a flat on the roller is shallower against the concave outer race and deeper
+    /// against the convex inner race.
+    #[test]
+    fn roller_defect_depths() {
+        let (outer, inner) = roller_defect(0.013, 0.082, 0.108, 3.132e-3);
+        let on_roller = chord_depth(0.013, 3.132e-3);
+        assert!(outer.depth < on_roller && inner.depth > on_roller);
+        assert!((outer.extent - 3.132e-3 / 0.013).abs() < 1e-15);
+        let (eta_outer, eta_inner) = roller_angles(1.0 + 0.01, 1.0);
+        assert!((eta_outer - 0.01).abs() < 1e-12);
+        assert!((eta_inner - (0.01 + std::f64::consts::PI)).abs() < 1e-12);
+    }
+}
