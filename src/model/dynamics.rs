@@ -5,7 +5,7 @@
 //! and no skew (the paper's assumption 3) the Cardan chain of Eqs. 7–10 is exact 2-D vector
 //! algebra in the plane, done here with the exact contact normals.
 //!
-//! State vector (first-order, 9 + 6 N_b values), roller data laid out as arrays (one array per
+//! State vector (first-order, 10 + 6 N_b values), roller data laid out as arrays (one array per
 //! quantity) so the loops over rollers read contiguous memory:
 //!
 //! | index | value |
@@ -13,12 +13,13 @@
 //! | 0, 1 / 2, 3 | outer ring y_o, z_o [m] / ẏ_o, ż_o [m/s] |
 //! | 4, 5 / 6, 7 | inner ring y_r, z_r [m] / ẏ_r, ż_r [m/s] |
 //! | 8 | inner ring rotation angle θ_i [rad] (θ̇_i = ω_i, the shaft-speed input) |
-//! | 9 + j | roller j radial position r_j [m] |
-//! | 9 + N + j | ṙ_j [m/s] |
-//! | 9 + 2N + j | orbital angle θ_j [rad] |
-//! | 9 + 3N + j | orbital speed θ̇_j [rad/s] |
-//! | 9 + 4N + j | absolute spin angle φ_j about +X [rad] |
-//! | 9 + 5N + j | absolute spin rate ω_b,j [rad/s] |
+//! | 9 | distance travelled x [m] (ẋ = V = ω_i R, R the wheel radius) |
+//! | 10 + j | roller j radial position r_j [m] |
+//! | 10 + N + j | ṙ_j [m/s] |
+//! | 10 + 2N + j | orbital angle θ_j [rad] |
+//! | 10 + 3N + j | orbital speed θ̇_j [rad/s] |
+//! | 10 + 4N + j | absolute spin angle φ_j about +X [rad] |
+//! | 10 + 5N + j | absolute spin rate ω_b,j [rad/s] |
 //!
 //! Ring displacements are measured from the concentric (geometric) position; the wheel–rail
 //! deflection is measured from the static equilibrium found at initialization (MODEL.md §4).
@@ -30,7 +31,8 @@ use super::defects::{Defects, inner_race_angle, outer_race_angle, roller_angles}
 use super::error::ModelError;
 use super::frequencies::Frequencies;
 use super::integrator::{Rk4Workspace, rk4_step};
-use super::parameters::{Derived, GRAVITY, Inputs, MAX_ROLLERS, Parameters};
+use super::parameters::{Derived, GRAVITY, Inputs, MAX_ROLLERS, Parameters, WheelRailMode};
+use super::track::{TrackProfile, TrackSource};
 
 pub(super) const OUTER_Y: usize = 0;
 pub(super) const OUTER_Z: usize = 1;
@@ -41,8 +43,9 @@ pub(super) const INNER_Z: usize = 5;
 pub(super) const INNER_VY: usize = 6;
 pub(super) const INNER_VZ: usize = 7;
 pub(super) const INNER_ANGLE: usize = 8;
+pub(super) const DISTANCE: usize = 9;
 /// Number of ring states before the roller arrays.
-pub(super) const RING_STATES: usize = 9;
+pub(super) const RING_STATES: usize = 10;
 
 /// Offsets of the roller arrays in the state vector for N rollers.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -124,6 +127,12 @@ pub struct Outputs {
     pub roller_azimuth: [f64; MAX_ROLLERS],
     /// Characteristic frequencies at the current shaft speed.
     pub frequencies: Frequencies,
+    /// Track irregularity TI under the wheel [m] (positive up: a rise of the rail).
+    pub track_irregularity_at_wheel: f64,
+    /// Vehicle speed V = ω_i R [m/s].
+    pub vehicle_speed: f64,
+    /// Distance travelled x = ∫ V dt since initialization [m].
+    pub distance: f64,
 }
 
 /// Constants of the equations of motion, computed once from parameters and derived values.
@@ -148,11 +157,20 @@ pub(super) struct Constants {
     pub static_load_two_thirds: f64,
     pub traction: bool,
     pub defects: Defects,
+    pub wheel_radius: f64,
+    pub track_source: TrackSource,
+    /// The generated profile when the track source is a spectrum.
+    pub track: Option<TrackProfile>,
+    pub wheel_rail_mode: WheelRailMode,
 }
 
 impl Constants {
     pub fn new(parameters: &Parameters, derived: &Derived) -> Constants {
         Constants {
+            wheel_radius: parameters.wheel_radius,
+            track_source: parameters.track_source,
+            track: parameters.track_profile(derived),
+            wheel_rail_mode: parameters.wheel_rail_mode,
             layout: RollerLayout {
                 n: parameters.roller_count,
             },
@@ -199,8 +217,36 @@ impl Constants {
 
     /// The bracket P0^(2/3) + (TI − (z_r − z_ref))/G of Eq. 13 [N^(2/3)]; contact when > 0.
     #[inline]
-    pub fn wheel_rail_bracket(&self, inner_z: f64, reference_z: f64) -> f64 {
-        self.static_load_two_thirds - (inner_z - reference_z) / self.wheel_rail_constant
+    pub fn wheel_rail_bracket(&self, irregularity: f64, inner_z: f64, reference_z: f64) -> f64 {
+        self.static_load_two_thirds
+            + (irregularity - (inner_z - reference_z)) / self.wheel_rail_constant
+    }
+
+    /// Track irregularity TI under the wheel [m] at distance `distance` (MODEL.md §7).
+    #[inline]
+    pub fn track_irregularity(&self, inputs: &Inputs, distance: f64) -> f64 {
+        match (self.track_source, &self.track) {
+            (TrackSource::External, _) => inputs.track_irregularity,
+            (_, Some(profile)) => profile.at(distance),
+            _ => 0.0,
+        }
+    }
+
+    /// Wheel–rail force P [N] and the Eq. 13 bracket (in external mode, the input force and
+    /// that force^(2/3), so that "bracket ≤ 0" means contact lost in both modes).
+    #[inline]
+    pub fn wheel_rail(&self, inputs: &Inputs, y: &[f64], reference_z: f64) -> (f64, f64) {
+        match self.wheel_rail_mode {
+            WheelRailMode::Hertz => {
+                let ti = self.track_irregularity(inputs, y[DISTANCE]);
+                let bracket = self.wheel_rail_bracket(ti, y[INNER_Z], reference_z);
+                (wheel_rail_force(bracket), bracket)
+            }
+            WheelRailMode::External => (
+                inputs.wheel_rail_force,
+                inputs.wheel_rail_force.cbrt().powi(2),
+            ),
+        }
     }
 }
 
@@ -460,8 +506,7 @@ pub(super) fn derivatives(
         -c.support_stiffness * (zo - inputs.frame_displacement[1])
             - c.support_damping * (vzo - inputs.frame_velocity[1]),
     ];
-    let bracket = c.wheel_rail_bracket(zr, reference_z);
-    let wheel_rail = wheel_rail_force(bracket);
+    let (wheel_rail, bracket) = c.wheel_rail(inputs, y, reference_z);
 
     dy[OUTER_Y] = vyo;
     dy[OUTER_Z] = vzo;
@@ -472,6 +517,7 @@ pub(super) fn derivatives(
     dy[INNER_VY] = inner_force[0] / c.inner_mass;
     dy[INNER_VZ] = (inner_force[1] + wheel_rail) / c.inner_mass - GRAVITY;
     dy[INNER_ANGLE] = omega_i;
+    dy[DISTANCE] = omega_i * c.wheel_radius;
 
     if let Some(p) = probe {
         p.wheel_rail_force = wheel_rail;
@@ -643,9 +689,9 @@ impl Model {
             derivatives(constants, inputs, *reference_z, y, dy, None)
         });
         self.rhs_evaluations += 4;
-        let bracket = self
+        let (_, bracket) = self
             .constants
-            .wheel_rail_bracket(self.state[INNER_Z], self.reference_z);
+            .wheel_rail(&self.inputs, &self.state, self.reference_z);
         if bracket <= 0.0 {
             self.contact_loss_count += 1;
             self.contact_lost_in_last_step = true;
@@ -728,6 +774,9 @@ impl Model {
             roller_outer_load: probe.outer_load,
             roller_azimuth: azimuth,
             frequencies: Frequencies::new(&self.parameters, self.inputs.shaft_speed),
+            track_irregularity_at_wheel: c.track_irregularity(&self.inputs, y[DISTANCE]),
+            vehicle_speed: self.inputs.shaft_speed * c.wheel_radius,
+            distance: y[DISTANCE],
         }
     }
 
@@ -745,7 +794,8 @@ impl Model {
     /// prescribed shaft rotation excluded), Hertz potentials of all contacts, support spring
     /// (frame at rest), wheel–rail contact U = (2/5) G bracket^(5/2), gravity and the car-body
     /// load as a constant force. Conserved when traction and all damping are off and the inputs
-    /// are constant.
+    /// are constant, with a smooth track and the Hertz wheel–rail contact (defects and track are
+    /// time-varying geometry and do work; they are not counted).
     pub fn energy(&self) -> f64 {
         let c = &self.constants;
         let y = &self.state;
@@ -758,7 +808,7 @@ impl Model {
                 + (y[OUTER_Z] - self.inputs.frame_displacement[1]).powi(2));
         e += (c.outer_mass * GRAVITY + self.inputs.car_body_load) * y[OUTER_Z];
         e += c.inner_mass * GRAVITY * y[INNER_Z];
-        let bracket = c.wheel_rail_bracket(y[INNER_Z], self.reference_z);
+        let bracket = c.wheel_rail_bracket(0.0, y[INNER_Z], self.reference_z);
         if bracket > 0.0 {
             e += 0.4 * c.wheel_rail_constant * bracket * bracket * bracket.sqrt();
         }

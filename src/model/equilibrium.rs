@@ -23,7 +23,7 @@ use super::dynamics::{
     Constants, INNER_Y, INNER_Z, Model, OUTER_Y, OUTER_Z, RING_STATES, wheel_rail_force,
 };
 use super::error::ModelError;
-use super::parameters::{GRAVITY, Inputs, MAX_ROLLERS};
+use super::parameters::{GRAVITY, Inputs, MAX_ROLLERS, WheelRailMode};
 
 const MAX_NEWTON_ITERATIONS: usize = 60;
 
@@ -143,6 +143,11 @@ fn residual(
     x: &Vector4<f64>,
     radii: &mut [f64],
 ) -> Vector4<f64> {
+    // Hertz mode: the reference is chosen so that P = P0 here; external: the input force.
+    let wheel_rail = match c.wheel_rail_mode {
+        WheelRailMode::Hertz => static_wheel_load,
+        WheelRailMode::External => inputs.wheel_rail_force,
+    };
     let outer_centre = [x[0], x[1]];
     let inner_centre = [x[2], x[3]];
     let mut outer = [0.0f64; 2];
@@ -167,7 +172,7 @@ fn residual(
         outer[0] + support[0],
         outer[1] + support[1] - c.outer_mass * GRAVITY - inputs.car_body_load,
         inner[0],
-        inner[1] + static_wheel_load - c.inner_mass * GRAVITY,
+        inner[1] + wheel_rail - c.inner_mass * GRAVITY,
     )
 }
 
@@ -177,7 +182,10 @@ impl Model {
         let c = self.constants.clone();
         let inputs = self.inputs;
         let n = c.layout.n;
-        let p0 = self.derived.static_wheel_load;
+        let p0 = match c.wheel_rail_mode {
+            WheelRailMode::Hertz => self.derived.static_wheel_load,
+            WheelRailMode::External => inputs.wheel_rail_force,
+        };
         let (orbital_speed, spin_rate) = c.kinematic_speeds(inputs.shaft_speed);
         let mut rollers = [RollerAtRest::default(); MAX_ROLLERS];
         let step = std::f64::consts::TAU / n as f64;
@@ -279,8 +287,16 @@ impl Model {
             y[l.spin_rate(j)] = spin_rate;
         }
         debug_assert_eq!(RING_STATES + 6 * n, y.len());
-        self.reference_z = x[3];
-        debug_assert!((wheel_rail_force(c.wheel_rail_bracket(x[3], x[3])) - p0).abs() < 1e-6 * p0);
+        // z_r − z_ref = TI(0) makes the Eq. 13 bracket P0^(2/3): P = P0 at the start.
+        let irregularity = c.track_irregularity(&inputs, 0.0);
+        self.reference_z = x[3] - irregularity;
+        debug_assert!(
+            c.wheel_rail_mode == WheelRailMode::External
+                || (wheel_rail_force(c.wheel_rail_bracket(irregularity, x[3], self.reference_z))
+                    - p0)
+                    .abs()
+                    < 1e-6 * p0
+        );
         Ok(())
     }
 }

@@ -13,9 +13,11 @@ mod error;
 mod frequencies;
 mod integrator;
 mod parameters;
+mod track;
 
 pub use defects::DefectShape;
 pub use dynamics::{Model, ModelSnapshot, Outputs, RingMotion, RollerState};
 pub use error::ModelError;
 pub use frequencies::Frequencies;
-pub use parameters::{Derived, Inputs, MAX_ROLLERS, Parameters};
+pub use parameters::{Derived, Inputs, MAX_ROLLERS, Parameters, WheelRailMode};
+pub use track::{A_V_HIGH, A_V_LOW, TrackProfile, TrackSource, TrackSpec, german_vertical_psd};

@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::defects::{DefectShape, race_defect, roller_defect};
 use super::error::ModelError;
+use super::track::{MAX_TRACK_SAMPLES, TrackProfile, TrackSource, TrackSpec};
 
 /// The largest roller count the interface supports (`roller[k].*` outputs exist for k = 1..=40).
 pub const MAX_ROLLERS: usize = 40;
@@ -84,6 +85,38 @@ pub struct Parameters {
     pub roller_defect_width: f64,
     /// Which roller carries the defect, 1-based.
     pub roller_defect_roller: usize,
+    /// Where the track irregularity TI comes from (MODEL.md §7).
+    pub track_source: TrackSource,
+    /// Seed of the random phases of a generated track.
+    pub track_seed: u64,
+    /// Shortest wavelength of a generated track [m].
+    pub track_wavelength_min: f64,
+    /// Longest wavelength of a generated track [m].
+    pub track_wavelength_max: f64,
+    /// Length of a generated track [m]; beyond it the track repeats (periodic).
+    pub track_length: f64,
+    /// How the wheel–rail force is obtained.
+    pub wheel_rail_mode: WheelRailMode,
+}
+
+/// How the wheel–rail force P is obtained (FMI enumeration `WheelRailMode`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum WheelRailMode {
+    /// Hertz contact of Eq. 13 with the track irregularity.
+    Hertz = 0,
+    /// The input `wheelRailForce.input`, from a vehicle–track model that computes the contact.
+    External = 1,
+}
+
+impl WheelRailMode {
+    /// The enumeration item for an FMI integer value.
+    pub fn from_index(value: i64) -> Option<WheelRailMode> {
+        match value {
+            0 => Some(WheelRailMode::Hertz),
+            1 => Some(WheelRailMode::External),
+            _ => None,
+        }
+    }
 }
 
 impl Default for Parameters {
@@ -115,6 +148,12 @@ impl Default for Parameters {
             inner_race_defect_position: std::f64::consts::FRAC_PI_2,
             roller_defect_width: 0.0,
             roller_defect_roller: 1,
+            track_source: TrackSource::None,
+            track_seed: 1,
+            track_wavelength_min: 1.0,
+            track_wavelength_max: 80.0,
+            track_length: 4096.0,
+            wheel_rail_mode: WheelRailMode::Hertz,
         }
     }
 }
@@ -130,6 +169,10 @@ pub struct Inputs {
     pub frame_displacement: [f64; 2],
     /// Velocity (y, z) of that frame [m/s].
     pub frame_velocity: [f64; 2],
+    /// Track irregularity TI at the wheel [m], used when the track source is external.
+    pub track_irregularity: f64,
+    /// Wheel–rail force [N], used when the wheel–rail mode is external.
+    pub wheel_rail_force: f64,
 }
 
 impl Default for Inputs {
@@ -139,6 +182,8 @@ impl Default for Inputs {
             car_body_load: 21_250.0,
             frame_displacement: [0.0; 2],
             frame_velocity: [0.0; 2],
+            track_irregularity: 0.0,
+            wheel_rail_force: 0.0,
         }
     }
 }
@@ -151,6 +196,10 @@ pub const MAX_CAR_BODY_LOAD: f64 = 1.0e6;
 pub const MAX_FRAME_DISPLACEMENT: f64 = 0.1;
 /// Largest accepted |frame velocity| [m/s].
 pub const MAX_FRAME_VELOCITY: f64 = 10.0;
+/// Largest accepted |track irregularity| [m].
+pub const MAX_TRACK_IRREGULARITY: f64 = 0.1;
+/// Largest accepted external wheel–rail force [N].
+pub const MAX_WHEEL_RAIL_FORCE: f64 = 1.0e7;
 
 impl Inputs {
     /// Checks one input value by its FMI name; the caller keeps the previous value on error.
@@ -176,6 +225,12 @@ impl Inputs {
             "frameVelocity.y" | "frameVelocity.z" if value.abs() > MAX_FRAME_VELOCITY => refuse(
                 format!("magnitude must be at most {MAX_FRAME_VELOCITY} m/s"),
             ),
+            "trackIrregularity" if value.abs() > MAX_TRACK_IRREGULARITY => refuse(format!(
+                "magnitude must be at most {MAX_TRACK_IRREGULARITY} m"
+            )),
+            "wheelRailForce.input" if !(0.0..=MAX_WHEEL_RAIL_FORCE).contains(&value) => refuse(
+                format!("must lie in [0, {MAX_WHEEL_RAIL_FORCE}] N (a rail can only push)"),
+            ),
             _ => Ok(()),
         }
     }
@@ -187,7 +242,9 @@ impl Inputs {
         Self::check("frameDisplacement.y", self.frame_displacement[0])?;
         Self::check("frameDisplacement.z", self.frame_displacement[1])?;
         Self::check("frameVelocity.y", self.frame_velocity[0])?;
-        Self::check("frameVelocity.z", self.frame_velocity[1])
+        Self::check("frameVelocity.z", self.frame_velocity[1])?;
+        Self::check("trackIrregularity", self.track_irregularity)?;
+        Self::check("wheelRailForce.input", self.wheel_rail_force)
     }
 }
 
@@ -223,6 +280,10 @@ pub struct Derived {
     pub roller_defect_outer: DefectShape,
     /// Roller defect against the inner race: H (Eq. 22), φ_d = W_d/r_b; zero if none.
     pub roller_defect_inner: DefectShape,
+    /// The generated track, if the track source is a spectrum.
+    pub track: Option<TrackSpec>,
+    /// Standard deviation of the generated track, sqrt(Σ S_v ΔΩ) [m]; 0 if none.
+    pub track_standard_deviation: f64,
 }
 
 /// Palmgren's line-contact stiffness K_c [N/m^(10/9)] for a roller of length `length` [m],
@@ -368,7 +429,17 @@ impl Parameters {
             (none, none)
         };
 
+        let track = self.track_source.roughness().map(|roughness| TrackSpec {
+            roughness,
+            seed: self.track_seed,
+            wavelength_min: self.track_wavelength_min,
+            wavelength_max: self.track_wavelength_max,
+            length: self.track_length,
+        });
+
         Ok(Derived {
+            track_standard_deviation: track.map_or(0.0, |t| t.variance().sqrt()),
+            track,
             outer_race_defect: race(self.outer_race_defect_width, outer_radius),
             inner_race_defect: race(self.inner_race_defect_width, inner_radius),
             roller_defect_outer,
@@ -482,6 +553,7 @@ impl Parameters {
                 format!("must lie in 1..=rollerCount ({n})"),
             ));
         }
+        self.check_track()?;
         if self.outer_raceway_diameter <= self.inner_raceway_diameter {
             return Err(invalid(
                 "outerRacewayDiameter",
@@ -500,6 +572,69 @@ impl Parameters {
             ));
         }
         Ok(())
+    }
+}
+
+impl Parameters {
+    /// The track parameters: checked always (a bad value is a mistake even when unused).
+    fn check_track(&self) -> Result<(), ModelError> {
+        let (min, max, length) = (
+            self.track_wavelength_min,
+            self.track_wavelength_max,
+            self.track_length,
+        );
+        if !min.is_finite() || min < 0.01 {
+            return Err(invalid(
+                "track.wavelengthMin",
+                min,
+                "must be finite and >= 0.01 m".into(),
+            ));
+        }
+        if !max.is_finite() || max <= min {
+            return Err(invalid(
+                "track.wavelengthMax",
+                max,
+                format!("must be finite and > track.wavelengthMin = {min} m"),
+            ));
+        }
+        if !length.is_finite() || length < max {
+            return Err(invalid(
+                "track.length",
+                length,
+                format!("must be finite and >= track.wavelengthMax = {max} m"),
+            ));
+        }
+        let spec = TrackSpec {
+            roughness: 1.0,
+            seed: 0,
+            wavelength_min: min,
+            wavelength_max: max,
+            length,
+        };
+        if spec.sample_count() > MAX_TRACK_SAMPLES {
+            return Err(invalid(
+                "track.length",
+                length,
+                format!(
+                    "needs {} samples (16 per track.wavelengthMin); at most {MAX_TRACK_SAMPLES} \
+                     are allowed: shorten the track or raise track.wavelengthMin",
+                    spec.sample_count()
+                ),
+            ));
+        }
+        if spec.band().is_empty() {
+            return Err(invalid(
+                "track.wavelengthMax",
+                max,
+                format!("no spectral line of a {length} m track lies in [{min}, {max}] m"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The generated track profile, if any (deterministic in the parameters).
+    pub fn track_profile(&self, derived: &Derived) -> Option<TrackProfile> {
+        derived.track.as_ref().map(TrackProfile::generate)
     }
 }
 

@@ -1,0 +1,193 @@
+//! Vertical track irregularity from the German high-speed spectrum (Eq. 25, MODEL.md §7).
+//!
+//! The profile is generated in **space**, once at initialization, so that the speed may change
+//! during a run and speed sweeps with the same seed run over the same track: for a track of
+//! length L and N samples (ΔΩ = 2π/L, Ω_k = k ΔΩ), X_k = (a_k/2) e^(iφ_k) with
+//! a_k = sqrt(2 S_v(Ω_k) ΔΩ) inside the wavelength band and 0 outside, random phases φ_k from a
+//! seeded ChaCha20 generator, X_(N−k) = conj(X_k), X_0 = X_(N/2) = 0; the unnormalised inverse
+//! FFT gives z(x_n) = Σ_k a_k cos(Ω_k x_n + φ_k), whose variance is Σ S_v(Ω_k) ΔΩ exactly. The
+//! wheel reads z at the distance travelled x = ∫ V dt, V = ω_i R, by periodic cubic
+//! (Catmull–Rom) interpolation; beyond L the track repeats (it is periodic by construction).
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha20Rng;
+use rustfft::{FftPlanner, num_complex::Complex};
+use serde::{Deserialize, Serialize};
+
+/// Cut-off spatial frequency Ω_c of Eq. 25 [rad/m].
+pub const OMEGA_C: f64 = 0.8246;
+/// Cut-off spatial frequency Ω_r of Eq. 25 [rad/m].
+pub const OMEGA_R: f64 = 0.0206;
+/// Roughness A_v of the German low-disturbance spectrum [m·rad].
+pub const A_V_LOW: f64 = 4.032e-7;
+/// Roughness A_v of the German high-disturbance spectrum [m·rad].
+pub const A_V_HIGH: f64 = 1.080e-6;
+
+/// Samples per shortest wavelength of the generated table.
+const SAMPLES_PER_WAVELENGTH: f64 = 16.0;
+/// Largest table (2²² samples, 32 MiB).
+pub const MAX_TRACK_SAMPLES: usize = 1 << 22;
+
+/// Where the track irregularity comes from (FMI enumeration `TrackSource`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum TrackSource {
+    /// A perfectly smooth track: TI = 0.
+    None = 0,
+    /// Generated from the German high-speed low-disturbance spectrum.
+    GermanLowDisturbance = 1,
+    /// Generated from the German high-speed high-disturbance spectrum.
+    GermanHighDisturbance = 2,
+    /// Read from the input `trackIrregularity` (an external vehicle–track model).
+    External = 3,
+}
+
+impl TrackSource {
+    /// The enumeration item for an FMI integer value.
+    pub fn from_index(value: i64) -> Option<TrackSource> {
+        match value {
+            0 => Some(TrackSource::None),
+            1 => Some(TrackSource::GermanLowDisturbance),
+            2 => Some(TrackSource::GermanHighDisturbance),
+            3 => Some(TrackSource::External),
+            _ => None,
+        }
+    }
+
+    /// Roughness A_v [m·rad] of the generated spectra.
+    pub fn roughness(self) -> Option<f64> {
+        match self {
+            TrackSource::GermanLowDisturbance => Some(A_V_LOW),
+            TrackSource::GermanHighDisturbance => Some(A_V_HIGH),
+            _ => None,
+        }
+    }
+}
+
+/// German high-speed vertical irregularity spectrum, one-sided (Eq. 25)
+/// S_v(Ω) = A_v Ω_c² / ((Ω² + Ω_r²)(Ω² + Ω_c²)) [m²/(rad/m)], Ω [rad/m].
+pub fn german_vertical_psd(omega: f64, roughness: f64) -> f64 {
+    let w2 = omega * omega;
+    roughness * OMEGA_C * OMEGA_C / ((w2 + OMEGA_R * OMEGA_R) * (w2 + OMEGA_C * OMEGA_C))
+}
+
+/// What defines a generated track: spectrum, seed, wavelength band [m] and length [m].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TrackSpec {
+    pub roughness: f64,
+    pub seed: u64,
+    pub wavelength_min: f64,
+    pub wavelength_max: f64,
+    pub length: f64,
+}
+
+impl TrackSpec {
+    /// Number of table samples: a power of two with at least 16 per shortest wavelength.
+    pub fn sample_count(&self) -> usize {
+        let wanted = (SAMPLES_PER_WAVELENGTH * self.length / self.wavelength_min).ceil();
+        (wanted.max(1024.0) as usize).next_power_of_two()
+    }
+
+    /// Indices k of the spectral lines inside the band λ_min ≤ 2π/Ω_k ≤ λ_max, 1 ≤ k < N/2.
+    pub fn band(&self) -> std::ops::RangeInclusive<usize> {
+        let n = self.sample_count();
+        let lowest = (self.length / self.wavelength_max).ceil().max(1.0) as usize;
+        let highest = ((self.length / self.wavelength_min).floor() as usize).min(n / 2 - 1);
+        lowest..=highest
+    }
+
+    /// Σ S_v(Ω_k) ΔΩ over the band: the exact variance of the generated profile [m²].
+    pub fn variance(&self) -> f64 {
+        let d_omega = std::f64::consts::TAU / self.length;
+        self.band()
+            .map(|k| german_vertical_psd(k as f64 * d_omega, self.roughness) * d_omega)
+            .sum()
+    }
+}
+
+/// A generated, periodic track profile z(x) sampled every `spacing` metres.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrackProfile {
+    spacing: f64,
+    values: Vec<f64>,
+}
+
+impl TrackProfile {
+    /// Generates the profile of `spec` (see the module documentation).
+    pub fn generate(spec: &TrackSpec) -> TrackProfile {
+        let n = spec.sample_count();
+        let d_omega = std::f64::consts::TAU / spec.length;
+        let mut rng = ChaCha20Rng::seed_from_u64(spec.seed);
+        let mut spectrum = vec![Complex::new(0.0, 0.0); n];
+        // One phase per line of the whole half-spectrum, drawn in order, so that the phase of a
+        // line does not depend on the band chosen.
+        for (k, line) in spectrum.iter_mut().enumerate().take(n / 2).skip(1) {
+            let phase: f64 = rng.random::<f64>() * std::f64::consts::TAU;
+            if spec.band().contains(&k) {
+                let omega = k as f64 * d_omega;
+                let amplitude = (2.0 * german_vertical_psd(omega, spec.roughness) * d_omega).sqrt();
+                *line = Complex::from_polar(amplitude / 2.0, phase);
+            }
+        }
+        for k in 1..n / 2 {
+            spectrum[n - k] = spectrum[k].conj();
+        }
+        FftPlanner::new().plan_fft_inverse(n).process(&mut spectrum);
+        TrackProfile {
+            spacing: spec.length / n as f64,
+            values: spectrum.iter().map(|c| c.re).collect(),
+        }
+    }
+
+    /// The table samples z(n Δx) [m].
+    pub fn samples(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// Sample spacing Δx [m].
+    pub fn spacing(&self) -> f64 {
+        self.spacing
+    }
+
+    /// z at distance `x` [m] by periodic Catmull–Rom interpolation (C¹, exact at the samples).
+    #[inline]
+    pub fn at(&self, x: f64) -> f64 {
+        let n = self.values.len();
+        let u = (x / self.spacing).rem_euclid(n as f64);
+        let i = (u.floor() as usize).min(n - 1);
+        let t = u - i as f64;
+        let v = |k: usize| self.values[k % n];
+        let (p0, p1, p2, p3) = (v(i + n - 1), v(i), v(i + 1), v(i + 2));
+        let t2 = t * t;
+        let t3 = t2 * t;
+        0.5 * (2.0 * p1
+            + (p2 - p0) * t
+            + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * t2
+            + (3.0 * (p1 - p2) + p3 - p0) * t3)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec(seed: u64) -> TrackSpec {
+        TrackSpec {
+            roughness: A_V_LOW,
+            seed,
+            wavelength_min: 1.0,
+            wavelength_max: 80.0,
+            length: 4096.0,
+        }
+    }
+
+    #[test]
+    fn interpolation_is_exact_at_samples_and_periodic() {
+        let profile = TrackProfile::generate(&spec(3));
+        let dx = profile.spacing();
+        for n in [0usize, 1, 17, 1000] {
+            assert!((profile.at(n as f64 * dx) - profile.samples()[n]).abs() < 1e-15);
+        }
+        assert!((profile.at(4096.0 + 12.3) - profile.at(12.3)).abs() < 1e-12);
+        assert!((profile.at(-4.0) - profile.at(4092.0)).abs() < 1e-12);
+    }
+}
