@@ -1,0 +1,1152 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="AxleBoxBearing"
+  guid="{d6718f52-9351-a172-4b1c-0ba56d23dbc4}"
+  description="Gupta-type dynamic model of a high-speed-train axle-box cylindrical roller bearing (rollers, rings, housing support, Hertzian wheel-rail contact). Frame: X shaft axis, Y horizontal, Z vertical up; azimuth from +Y towards +Z; load zone at the top."
+  version="0.1.0"
+  generationTool="AxleBoxBearing (hand-maintained XML; build.rs generates the Rust binding)"
+  generationDateAndTime="2026-12-13T17:00:00Z"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="0">
+
+  <CoSimulation
+    modelIdentifier="AxleBoxBearing"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"
+    canNotUseMemoryManagementFunctions="true"/>
+
+  <UnitDefinitions>
+    <!-- FMI 2.0 section 2.2.2: value_displayUnit = factor * value_unit + offset
+         (so deg = 57.29... * rad, rpm = 9.549... * rad/s, g = 0.10197... * m/s2). -->
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+      <DisplayUnit name="um" factor="1000000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+      <DisplayUnit name="g" factor="0.10197162129779283"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="GPa" factor="1e-09"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="us" factor="1000000"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <!-- N/m10/9: the exponents are not integers, so no BaseUnit can be declared -->
+    <Unit name="N/m10/9"/>
+    <!-- m/N2/3: the exponents are not integers, so no BaseUnit can be declared -->
+    <Unit name="m/N2/3"/>
+  </UnitDefinitions>
+
+  <TypeDefinitions>
+    <SimpleType name="Length">
+      <Real quantity="Length" unit="m" displayUnit="mm"/>
+    </SimpleType>
+    <SimpleType name="Velocity">
+      <Real quantity="Velocity" unit="m/s"/>
+    </SimpleType>
+    <SimpleType name="Acceleration">
+      <Real quantity="Acceleration" unit="m/s2" displayUnit="g"/>
+    </SimpleType>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad" displayUnit="deg"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s" displayUnit="rpm"/>
+    </SimpleType>
+    <SimpleType name="Force">
+      <Real quantity="Force" unit="N" displayUnit="kN"/>
+    </SimpleType>
+    <SimpleType name="Stiffness">
+      <Real quantity="TranslationalSpringConstant" unit="N/m"/>
+    </SimpleType>
+    <SimpleType name="Damping">
+      <Real quantity="TranslationalDampingConstant" unit="N.s/m"/>
+    </SimpleType>
+    <SimpleType name="Mass">
+      <Real quantity="Mass" unit="kg"/>
+    </SimpleType>
+    <SimpleType name="Modulus">
+      <Real quantity="ModulusOfElasticity" unit="Pa" displayUnit="GPa"/>
+    </SimpleType>
+    <SimpleType name="Time">
+      <Real quantity="Time" unit="s" displayUnit="us"/>
+    </SimpleType>
+    <SimpleType name="Frequency">
+      <Real quantity="Frequency" unit="Hz"/>
+    </SimpleType>
+    <SimpleType name="Torque">
+      <Real quantity="Torque" unit="N.m"/>
+    </SimpleType>
+    <SimpleType name="ContactStiffness">
+      <Real quantity="HertzLineContactStiffness" unit="N/m10/9"/>
+    </SimpleType>
+    <SimpleType name="WheelRailConstant">
+      <Real quantity="HertzWheelRailConstant" unit="m/N2/3"/>
+    </SimpleType>
+  </TypeDefinitions>
+
+  <LogCategories>
+    <Category name="logEvents" description="Lifecycle calls and events (initialization, reset, terminate, state get/set)"/>
+    <Category name="logStatusWarning" description="Calls returning fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls returning fmi2Discard (e.g. a diverged step)"/>
+    <Category name="logStatusError" description="Calls returning fmi2Error (illegal calls, refused values)"/>
+    <Category name="logStatusFatal" description="Calls returning fmi2Fatal"/>
+    <Category name="logAll" description="Everything"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0" stopTime="0.2" stepSize="1e-4"/>
+
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="rollerCount" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Number of rollers N_b; must fit on the pitch circle">
+      <Integer min="3" max="40" start="17"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="rollerDiameter" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Roller diameter d_b">
+      <Real declaredType="Length" start="0.026"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="rollerLength" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Roller effective contact length l">
+      <Real declaredType="Length" start="0.050"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="innerRacewayDiameter" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="Inner raceway diameter d_ri">
+      <Real declaredType="Length" start="0.164"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="outerRacewayDiameter" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="Outer raceway diameter d_ro">
+      <Real declaredType="Length" start="0.216"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="rollerMass" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Mass of one roller m_b">
+      <Real declaredType="Mass" start="0.2"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="innerRingMass" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Mass of inner ring plus half wheelset m_r">
+      <Real declaredType="Mass" start="851"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="outerRingMass" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Mass of outer ring plus housing (axle box) m_o">
+      <Real declaredType="Mass" start="35"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="youngsModulus" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="Young's modulus E of rollers and rings">
+      <Real declaredType="Modulus" start="2.0e11"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="poissonRatio" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Poisson's ratio nu of rollers and rings [-], in [0, 0.5)">
+      <Real start="0.25"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="contactDamping" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Roller-race contact damping c_rr">
+      <Real declaredType="Damping" start="5"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="supportStiffness" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Stiffness k_o of the support spring between housing and bogie frame (Y and Z)">
+      <Real declaredType="Stiffness" start="2.5e9"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="supportDamping" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="Damping c_o of the support between housing and bogie frame (Y and Z)">
+      <Real declaredType="Damping" start="1.776e4"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="wheelRadius" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="Wheel rolling radius R (vehicle speed V = shaftSpeed*R; Zhai's wheel-rail constant)">
+      <Real declaredType="Length" start="0.43"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="substepSize" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="Fixed internal RK4 substep; the last substep of a doStep may be shorter; must not exceed stableSubstep">
+      <Real declaredType="Time" start="1e-6"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="contactStiffnessOverride" valueReference="16" causality="parameter" variability="fixed" initial="exact" description="Roller-race contact stiffness K_c of Q = K_c delta^(10/9); 0 = derive from youngsModulus, poissonRatio and rollerLength (Palmgren)">
+      <Real declaredType="ContactStiffness" start="0"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="wheelRailConstantOverride" valueReference="17" causality="parameter" variability="fixed" initial="exact" description="Wheel-rail contact constant G of delta = G P^(2/3); 0 = Zhai's formula from wheelRadius">
+      <Real declaredType="WheelRailConstant" start="0"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="staticWheelLoadOverride" valueReference="18" causality="parameter" variability="fixed" initial="exact" description="Static wheel load P0; 0 = static consistency carBodyLoad + total mass * g (support unloaded at rest)">
+      <Real declaredType="Force" start="0"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="firstRollerAzimuth" valueReference="19" causality="parameter" variability="fixed" initial="exact" description="Azimuth theta_1 of roller 1 at t = 0, measured about +X from +Y towards +Z; pi/2 puts roller 1 at the top, the centre of the load zone">
+      <Real declaredType="Angle" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="tractionEnabled" valueReference="20" causality="parameter" variability="fixed" initial="exact" description="Traction (friction) at roller-race contacts on; false = frictionless (for checks)">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="radialClearance" valueReference="30" causality="calculatedParameter" variability="fixed" initial="calculated" description="Radial clearance P_d = d_ro - d_ri - 2 d_b; negative = preload">
+      <Real declaredType="Length" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="contactStiffness" valueReference="31" causality="calculatedParameter" variability="fixed" initial="calculated" description="Contact stiffness K_c in use (override or Palmgren)">
+      <Real declaredType="ContactStiffness"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="wheelRailConstant" valueReference="32" causality="calculatedParameter" variability="fixed" initial="calculated" description="Wheel-rail contact constant G in use (override or Zhai)">
+      <Real declaredType="WheelRailConstant"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="staticWheelLoad" valueReference="33" causality="calculatedParameter" variability="fixed" initial="calculated" description="Static wheel load P0 in use (override or static consistency at the initial carBodyLoad)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="pitchDiameter" valueReference="34" causality="calculatedParameter" variability="fixed" initial="calculated" description="Pitch diameter D = (d_ri + d_ro)/2">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="stableSubstep" valueReference="35" causality="calculatedParameter" variability="fixed" initial="calculated" description="Largest stable RK4 substep for the contact and support stiffness at these loads">
+      <Real declaredType="Time"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="shaftSpeed" valueReference="40" causality="input" variability="continuous" description="Shaft (inner ring) angular speed about +X (positive turns +Y towards +Z)">
+      <Real declaredType="AngularVelocity" start="166.504410640259"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="carBodyLoad" valueReference="41" causality="input" variability="continuous" description="Car-body load W pressing the housing down (along -Z), &gt;= 0">
+      <Real declaredType="Force" start="21250"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="frameDisplacement.y" valueReference="42" causality="input" variability="continuous" description="Bogie-frame displacement at the support along Y (frame: X shaft axis, Y horizontal, Z vertical up)">
+      <Real declaredType="Length" start="0"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="frameDisplacement.z" valueReference="43" causality="input" variability="continuous" description="Bogie-frame displacement at the support along Z, positive up (frame: X shaft axis, Y horizontal, Z vertical up)">
+      <Real declaredType="Length" start="0"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="frameVelocity.y" valueReference="44" causality="input" variability="continuous" description="Bogie-frame velocity at the support along Y (frame: X shaft axis, Y horizontal, Z vertical up)">
+      <Real declaredType="Velocity" start="0"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="frameVelocity.z" valueReference="45" causality="input" variability="continuous" description="Bogie-frame velocity at the support along Z, positive up (frame: X shaft axis, Y horizontal, Z vertical up)">
+      <Real declaredType="Velocity" start="0"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="outerRing.displacement.y" valueReference="100" causality="output" variability="continuous" initial="calculated" description="Displacement of the outer ring (housing) centre along Y (horizontal) from the static equilibrium position">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="outerRing.displacement.z" valueReference="101" causality="output" variability="continuous" initial="calculated" description="Displacement of the outer ring (housing) centre along Z (vertical, positive up) from the static equilibrium position">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="outerRing.velocity.y" valueReference="102" causality="output" variability="continuous" initial="calculated" description="Velocity of the outer ring (housing) centre along Y (horizontal)">
+      <Real declaredType="Velocity"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="outerRing.velocity.z" valueReference="103" causality="output" variability="continuous" initial="calculated" description="Velocity of the outer ring (housing) centre along Z (vertical, positive up)">
+      <Real declaredType="Velocity"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="outerRing.acceleration.y" valueReference="104" causality="output" variability="continuous" initial="calculated" description="Acceleration of the outer ring (housing) centre along Y (horizontal)">
+      <Real declaredType="Acceleration"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="outerRing.acceleration.z" valueReference="105" causality="output" variability="continuous" initial="calculated" description="Acceleration of the outer ring (housing) centre along Z (vertical, positive up)">
+      <Real declaredType="Acceleration"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="innerRing.displacement.y" valueReference="110" causality="output" variability="continuous" initial="calculated" description="Displacement of the inner ring (wheelset) centre along Y (horizontal) from the static equilibrium position">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="innerRing.displacement.z" valueReference="111" causality="output" variability="continuous" initial="calculated" description="Displacement of the inner ring (wheelset) centre along Z (vertical, positive up) from the static equilibrium position">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="innerRing.velocity.y" valueReference="112" causality="output" variability="continuous" initial="calculated" description="Velocity of the inner ring (wheelset) centre along Y (horizontal)">
+      <Real declaredType="Velocity"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="innerRing.velocity.z" valueReference="113" causality="output" variability="continuous" initial="calculated" description="Velocity of the inner ring (wheelset) centre along Z (vertical, positive up)">
+      <Real declaredType="Velocity"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="innerRing.acceleration.y" valueReference="114" causality="output" variability="continuous" initial="calculated" description="Acceleration of the inner ring (wheelset) centre along Y (horizontal)">
+      <Real declaredType="Acceleration"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="innerRing.acceleration.z" valueReference="115" causality="output" variability="continuous" initial="calculated" description="Acceleration of the inner ring (wheelset) centre along Z (vertical, positive up)">
+      <Real declaredType="Acceleration"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="wheelRailForce" valueReference="120" causality="output" variability="continuous" initial="calculated" description="Wheel-rail normal contact force P (compression positive, 0 when contact is lost)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="supportForce.y" valueReference="121" causality="output" variability="continuous" initial="calculated" description="Force the support spring-damper exerts on the housing along Y; the bogie frame receives the opposite">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="supportForce.z" valueReference="122" causality="output" variability="continuous" initial="calculated" description="Force the support spring-damper exerts on the housing along Z (positive up); the bogie frame receives the opposite">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="cageSpeed" valueReference="123" causality="output" variability="continuous" initial="calculated" description="Cage (mean roller orbit) angular speed about +X">
+      <Real declaredType="AngularVelocity"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="frictionTorque" valueReference="124" causality="output" variability="continuous" initial="calculated" description="Friction torque of the bearing about +X, opposing the shaft rotation">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="minimumRollerGap" valueReference="125" causality="output" variability="continuous" initial="calculated" description="Smallest roller-race gap over all rollers; negative = deepest contact deflection">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="wheelRailContactLost" valueReference="126" causality="output" variability="continuous" initial="calculated" description="True while the wheel has lost contact with the rail">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="frequency.shaft" valueReference="130" causality="output" variability="continuous" initial="calculated" description="Shaft rotation frequency f_w = |shaftSpeed|/(2 pi)">
+      <Real declaredType="Frequency"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="frequency.cage" valueReference="131" causality="output" variability="continuous" initial="calculated" description="Cage frequency f_c = f_w/2 (1 - d_b/D)">
+      <Real declaredType="Frequency"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="frequency.varyingCompliance" valueReference="132" causality="output" variability="continuous" initial="calculated" description="Varying-compliance frequency f_vc = f_w r_i N_b/(r_i + r_o)">
+      <Real declaredType="Frequency"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="frequency.outerRacePass" valueReference="133" causality="output" variability="continuous" initial="calculated" description="Outer-race defect pass frequency f_o = N_b f_c">
+      <Real declaredType="Frequency"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="frequency.innerRacePass" valueReference="134" causality="output" variability="continuous" initial="calculated" description="Inner-race defect pass frequency f_i = N_b (f_w - f_c)">
+      <Real declaredType="Frequency"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="frequency.rollerSpin" valueReference="135" causality="output" variability="continuous" initial="calculated" description="Roller spin frequency relative to the cage f_r = f_w D/(2 d_b) (1 - (d_b/D)^2)">
+      <Real declaredType="Frequency"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="roller[1].innerLoad" valueReference="1001" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 1 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="roller[2].innerLoad" valueReference="1002" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 2 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="roller[3].innerLoad" valueReference="1003" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 3 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="roller[4].innerLoad" valueReference="1004" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 4 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="roller[5].innerLoad" valueReference="1005" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 5 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="roller[6].innerLoad" valueReference="1006" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 6 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="roller[7].innerLoad" valueReference="1007" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 7 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="roller[8].innerLoad" valueReference="1008" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 8 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="roller[9].innerLoad" valueReference="1009" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 9 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="roller[10].innerLoad" valueReference="1010" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 10 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="roller[11].innerLoad" valueReference="1011" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 11 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="roller[12].innerLoad" valueReference="1012" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 12 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="roller[13].innerLoad" valueReference="1013" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 13 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="roller[14].innerLoad" valueReference="1014" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 14 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="roller[15].innerLoad" valueReference="1015" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 15 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="roller[16].innerLoad" valueReference="1016" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 16 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="roller[17].innerLoad" valueReference="1017" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 17 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="roller[18].innerLoad" valueReference="1018" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 18 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="roller[19].innerLoad" valueReference="1019" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 19 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 77 -->
+    <ScalarVariable name="roller[20].innerLoad" valueReference="1020" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 20 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="roller[21].innerLoad" valueReference="1021" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 21 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="roller[22].innerLoad" valueReference="1022" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 22 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="roller[23].innerLoad" valueReference="1023" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 23 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="roller[24].innerLoad" valueReference="1024" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 24 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 82 -->
+    <ScalarVariable name="roller[25].innerLoad" valueReference="1025" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 25 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 83 -->
+    <ScalarVariable name="roller[26].innerLoad" valueReference="1026" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 26 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 84 -->
+    <ScalarVariable name="roller[27].innerLoad" valueReference="1027" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 27 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 85 -->
+    <ScalarVariable name="roller[28].innerLoad" valueReference="1028" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 28 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 86 -->
+    <ScalarVariable name="roller[29].innerLoad" valueReference="1029" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 29 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 87 -->
+    <ScalarVariable name="roller[30].innerLoad" valueReference="1030" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 30 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 88 -->
+    <ScalarVariable name="roller[31].innerLoad" valueReference="1031" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 31 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 89 -->
+    <ScalarVariable name="roller[32].innerLoad" valueReference="1032" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 32 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 90 -->
+    <ScalarVariable name="roller[33].innerLoad" valueReference="1033" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 33 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 91 -->
+    <ScalarVariable name="roller[34].innerLoad" valueReference="1034" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 34 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 92 -->
+    <ScalarVariable name="roller[35].innerLoad" valueReference="1035" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 35 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 93 -->
+    <ScalarVariable name="roller[36].innerLoad" valueReference="1036" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 36 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="roller[37].innerLoad" valueReference="1037" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 37 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="roller[38].innerLoad" valueReference="1038" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 38 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 96 -->
+    <ScalarVariable name="roller[39].innerLoad" valueReference="1039" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 39 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="roller[40].innerLoad" valueReference="1040" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 40 and the inner race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 98 -->
+    <ScalarVariable name="roller[1].outerLoad" valueReference="2001" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 1 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 99 -->
+    <ScalarVariable name="roller[2].outerLoad" valueReference="2002" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 2 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="roller[3].outerLoad" valueReference="2003" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 3 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="roller[4].outerLoad" valueReference="2004" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 4 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="roller[5].outerLoad" valueReference="2005" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 5 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="roller[6].outerLoad" valueReference="2006" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 6 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 104 -->
+    <ScalarVariable name="roller[7].outerLoad" valueReference="2007" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 7 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 105 -->
+    <ScalarVariable name="roller[8].outerLoad" valueReference="2008" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 8 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 106 -->
+    <ScalarVariable name="roller[9].outerLoad" valueReference="2009" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 9 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 107 -->
+    <ScalarVariable name="roller[10].outerLoad" valueReference="2010" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 10 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="roller[11].outerLoad" valueReference="2011" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 11 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="roller[12].outerLoad" valueReference="2012" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 12 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 110 -->
+    <ScalarVariable name="roller[13].outerLoad" valueReference="2013" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 13 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 111 -->
+    <ScalarVariable name="roller[14].outerLoad" valueReference="2014" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 14 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 112 -->
+    <ScalarVariable name="roller[15].outerLoad" valueReference="2015" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 15 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 113 -->
+    <ScalarVariable name="roller[16].outerLoad" valueReference="2016" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 16 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 114 -->
+    <ScalarVariable name="roller[17].outerLoad" valueReference="2017" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 17 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 115 -->
+    <ScalarVariable name="roller[18].outerLoad" valueReference="2018" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 18 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 116 -->
+    <ScalarVariable name="roller[19].outerLoad" valueReference="2019" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 19 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 117 -->
+    <ScalarVariable name="roller[20].outerLoad" valueReference="2020" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 20 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 118 -->
+    <ScalarVariable name="roller[21].outerLoad" valueReference="2021" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 21 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 119 -->
+    <ScalarVariable name="roller[22].outerLoad" valueReference="2022" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 22 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 120 -->
+    <ScalarVariable name="roller[23].outerLoad" valueReference="2023" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 23 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 121 -->
+    <ScalarVariable name="roller[24].outerLoad" valueReference="2024" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 24 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 122 -->
+    <ScalarVariable name="roller[25].outerLoad" valueReference="2025" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 25 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 123 -->
+    <ScalarVariable name="roller[26].outerLoad" valueReference="2026" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 26 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 124 -->
+    <ScalarVariable name="roller[27].outerLoad" valueReference="2027" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 27 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 125 -->
+    <ScalarVariable name="roller[28].outerLoad" valueReference="2028" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 28 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 126 -->
+    <ScalarVariable name="roller[29].outerLoad" valueReference="2029" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 29 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 127 -->
+    <ScalarVariable name="roller[30].outerLoad" valueReference="2030" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 30 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 128 -->
+    <ScalarVariable name="roller[31].outerLoad" valueReference="2031" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 31 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 129 -->
+    <ScalarVariable name="roller[32].outerLoad" valueReference="2032" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 32 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 130 -->
+    <ScalarVariable name="roller[33].outerLoad" valueReference="2033" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 33 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 131 -->
+    <ScalarVariable name="roller[34].outerLoad" valueReference="2034" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 34 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 132 -->
+    <ScalarVariable name="roller[35].outerLoad" valueReference="2035" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 35 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 133 -->
+    <ScalarVariable name="roller[36].outerLoad" valueReference="2036" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 36 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 134 -->
+    <ScalarVariable name="roller[37].outerLoad" valueReference="2037" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 37 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 135 -->
+    <ScalarVariable name="roller[38].outerLoad" valueReference="2038" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 38 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 136 -->
+    <ScalarVariable name="roller[39].outerLoad" valueReference="2039" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 39 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 137 -->
+    <ScalarVariable name="roller[40].outerLoad" valueReference="2040" causality="output" variability="continuous" initial="calculated" description="Contact load between roller 40 and the outer race (compression positive; 0 for k &gt; rollerCount)">
+      <Real declaredType="Force"/>
+    </ScalarVariable>
+    <!-- 138 -->
+    <ScalarVariable name="roller[1].azimuth" valueReference="3001" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 1 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 139 -->
+    <ScalarVariable name="roller[2].azimuth" valueReference="3002" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 2 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 140 -->
+    <ScalarVariable name="roller[3].azimuth" valueReference="3003" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 3 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 141 -->
+    <ScalarVariable name="roller[4].azimuth" valueReference="3004" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 4 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 142 -->
+    <ScalarVariable name="roller[5].azimuth" valueReference="3005" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 5 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 143 -->
+    <ScalarVariable name="roller[6].azimuth" valueReference="3006" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 6 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 144 -->
+    <ScalarVariable name="roller[7].azimuth" valueReference="3007" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 7 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 145 -->
+    <ScalarVariable name="roller[8].azimuth" valueReference="3008" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 8 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 146 -->
+    <ScalarVariable name="roller[9].azimuth" valueReference="3009" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 9 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 147 -->
+    <ScalarVariable name="roller[10].azimuth" valueReference="3010" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 10 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 148 -->
+    <ScalarVariable name="roller[11].azimuth" valueReference="3011" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 11 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 149 -->
+    <ScalarVariable name="roller[12].azimuth" valueReference="3012" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 12 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 150 -->
+    <ScalarVariable name="roller[13].azimuth" valueReference="3013" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 13 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 151 -->
+    <ScalarVariable name="roller[14].azimuth" valueReference="3014" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 14 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 152 -->
+    <ScalarVariable name="roller[15].azimuth" valueReference="3015" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 15 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 153 -->
+    <ScalarVariable name="roller[16].azimuth" valueReference="3016" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 16 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 154 -->
+    <ScalarVariable name="roller[17].azimuth" valueReference="3017" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 17 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 155 -->
+    <ScalarVariable name="roller[18].azimuth" valueReference="3018" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 18 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 156 -->
+    <ScalarVariable name="roller[19].azimuth" valueReference="3019" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 19 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 157 -->
+    <ScalarVariable name="roller[20].azimuth" valueReference="3020" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 20 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 158 -->
+    <ScalarVariable name="roller[21].azimuth" valueReference="3021" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 21 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 159 -->
+    <ScalarVariable name="roller[22].azimuth" valueReference="3022" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 22 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 160 -->
+    <ScalarVariable name="roller[23].azimuth" valueReference="3023" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 23 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 161 -->
+    <ScalarVariable name="roller[24].azimuth" valueReference="3024" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 24 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 162 -->
+    <ScalarVariable name="roller[25].azimuth" valueReference="3025" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 25 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 163 -->
+    <ScalarVariable name="roller[26].azimuth" valueReference="3026" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 26 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 164 -->
+    <ScalarVariable name="roller[27].azimuth" valueReference="3027" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 27 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 165 -->
+    <ScalarVariable name="roller[28].azimuth" valueReference="3028" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 28 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 166 -->
+    <ScalarVariable name="roller[29].azimuth" valueReference="3029" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 29 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 167 -->
+    <ScalarVariable name="roller[30].azimuth" valueReference="3030" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 30 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 168 -->
+    <ScalarVariable name="roller[31].azimuth" valueReference="3031" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 31 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 169 -->
+    <ScalarVariable name="roller[32].azimuth" valueReference="3032" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 32 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 170 -->
+    <ScalarVariable name="roller[33].azimuth" valueReference="3033" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 33 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 171 -->
+    <ScalarVariable name="roller[34].azimuth" valueReference="3034" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 34 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 172 -->
+    <ScalarVariable name="roller[35].azimuth" valueReference="3035" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 35 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 173 -->
+    <ScalarVariable name="roller[36].azimuth" valueReference="3036" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 36 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 174 -->
+    <ScalarVariable name="roller[37].azimuth" valueReference="3037" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 37 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 175 -->
+    <ScalarVariable name="roller[38].azimuth" valueReference="3038" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 38 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 176 -->
+    <ScalarVariable name="roller[39].azimuth" valueReference="3039" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 39 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 177 -->
+    <ScalarVariable name="roller[40].azimuth" valueReference="3040" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 40 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+  </ModelVariables>
+
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies="27 28 29 30 31 32"/>
+      <Unknown index="38" dependencies="27 28 29 30 31 32"/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies="27 28 29 30 31 32"/>
+      <Unknown index="44" dependencies="27 28 29 30 31 32"/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies="29 31"/>
+      <Unknown index="47" dependencies="30 32"/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies="27 28 29 30 31 32"/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies="27"/>
+      <Unknown index="53" dependencies="27"/>
+      <Unknown index="54" dependencies="27"/>
+      <Unknown index="55" dependencies="27"/>
+      <Unknown index="56" dependencies="27"/>
+      <Unknown index="57" dependencies="27"/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
+      <Unknown index="167" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
