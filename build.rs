@@ -1,1 +1,340 @@
-fn main() {}
+//! Reads `modelDescription/modelDescription.xml` (the interface contract) and generates
+//! `$OUT_DIR/interface.rs`: the GUID, the model identifier, one `Variable` variant per declared
+//! variable and the value-reference table, so the XML and the binary cannot drift.
+//!
+//! The build fails with a message naming the variable on: a duplicate value reference, a
+//! duplicate or unmappable name, a variable type other than Real/Integer/Boolean/String, an
+//! unknown causality or variability, or a start value that does not parse.
+
+use std::collections::{BTreeMap, HashSet};
+use std::fmt::Write as _;
+use std::path::Path;
+
+use quick_xml::XmlVersion;
+use quick_xml::events::{BytesStart, Event};
+use quick_xml::reader::Reader;
+
+const XML_PATH: &str = "modelDescription/modelDescription.xml";
+
+/// One `<ScalarVariable>` as read from the XML.
+struct Declared {
+    /// 1-based position in `<ModelVariables>` (what `<Unknown index>` refers to).
+    index: usize,
+    name: String,
+    value_reference: u32,
+    causality: String,
+    variability: String,
+    value_type: String,
+    start: Option<String>,
+}
+
+fn main() {
+    println!("cargo::rerun-if-changed={XML_PATH}");
+    println!("cargo::rerun-if-changed=build.rs");
+    let text = std::fs::read_to_string(XML_PATH)
+        .unwrap_or_else(|e| fail(&format!("cannot read {XML_PATH}: {e}")));
+    let (guid, model_identifier, variables) = parse(&text);
+    let code = generate(&guid, &model_identifier, &variables);
+    let out =
+        Path::new(&std::env::var("OUT_DIR").expect("OUT_DIR is set by cargo")).join("interface.rs");
+    std::fs::write(&out, code).unwrap_or_else(|e| fail(&format!("cannot write {out:?}: {e}")));
+}
+
+fn fail(message: &str) -> ! {
+    eprintln!("error: {XML_PATH}: {message}");
+    panic!("{XML_PATH}: {message}");
+}
+
+fn attributes(element: &BytesStart<'_>) -> BTreeMap<String, String> {
+    let mut map = BTreeMap::new();
+    for attribute in element.attributes() {
+        let attribute = attribute.unwrap_or_else(|e| fail(&format!("bad attribute: {e}")));
+        let key = attribute.key.as_ref().to_owned();
+        let value = attribute
+            .normalized_value(XmlVersion::Implicit1_0)
+            .unwrap_or_else(|e| fail(&format!("bad attribute value of {key}: {e}")))
+            .into_owned();
+        map.insert(key, value);
+    }
+    map
+}
+
+fn parse(text: &str) -> (String, String, Vec<Declared>) {
+    let mut reader = Reader::from_str(text);
+    let mut guid = None;
+    let mut model_identifier = None;
+    let mut variables: Vec<Declared> = Vec::new();
+    // The ScalarVariable being read (its type element is a child).
+    let mut open: Option<Declared> = None;
+    loop {
+        let event = reader.read_event().unwrap_or_else(|e| {
+            fail(&format!(
+                "XML error at byte {}: {e}",
+                reader.buffer_position()
+            ))
+        });
+        let (element, is_empty) = match &event {
+            Event::Start(e) => (e, false),
+            Event::Empty(e) => (e, true),
+            Event::End(e) => {
+                if e.local_name().as_ref() == "ScalarVariable" {
+                    let declared = open
+                        .take()
+                        .unwrap_or_else(|| fail("unbalanced ScalarVariable"));
+                    if declared.value_type.is_empty() {
+                        fail(&format!("variable {} has no type element", declared.name));
+                    }
+                    variables.push(declared);
+                }
+                continue;
+            }
+            Event::Eof => break,
+            _ => continue,
+        };
+        let attrs = attributes(element);
+        match element.local_name().as_ref() {
+            "fmiModelDescription" => guid = attrs.get("guid").cloned(),
+            "CoSimulation" => model_identifier = attrs.get("modelIdentifier").cloned(),
+            "ModelExchange" => fail("ModelExchange is not implemented by this FMU"),
+            "ScalarVariable" => {
+                if is_empty {
+                    fail("a ScalarVariable without a type element");
+                }
+                let name = attrs
+                    .get("name")
+                    .cloned()
+                    .unwrap_or_else(|| fail("a ScalarVariable without a name"));
+                let value_reference = attrs
+                    .get("valueReference")
+                    .and_then(|v| v.parse().ok())
+                    .unwrap_or_else(|| {
+                        fail(&format!("variable {name}: missing or bad valueReference"))
+                    });
+                open = Some(Declared {
+                    index: variables.len() + 1,
+                    causality: attrs
+                        .get("causality")
+                        .cloned()
+                        .unwrap_or_else(|| "local".into()),
+                    variability: attrs
+                        .get("variability")
+                        .cloned()
+                        .unwrap_or_else(|| "continuous".into()),
+                    name,
+                    value_reference,
+                    value_type: String::new(),
+                    start: None,
+                });
+            }
+            type_name => {
+                if let Some(declared) = open.as_mut() {
+                    let type_name = type_name.to_owned();
+                    if !matches!(
+                        type_name.as_str(),
+                        "Real" | "Integer" | "Boolean" | "String"
+                    ) {
+                        fail(&format!(
+                            "variable {} has type {type_name}: only Real, Integer, Boolean and \
+                             String are supported",
+                            declared.name
+                        ));
+                    }
+                    if !declared.value_type.is_empty() {
+                        fail(&format!("variable {} has two type elements", declared.name));
+                    }
+                    declared.value_type = type_name;
+                    declared.start = attrs.get("start").cloned();
+                }
+            }
+        }
+    }
+    let guid = guid.unwrap_or_else(|| fail("no guid attribute"));
+    let model_identifier =
+        model_identifier.unwrap_or_else(|| fail("no CoSimulation modelIdentifier"));
+    (guid, model_identifier, variables)
+}
+
+/// `outerRing.acceleration.z` → `OuterRingAccelerationZ`.
+fn camel_case(name: &str) -> String {
+    let mut out = String::new();
+    for part in name.split('.') {
+        let mut chars = part.chars();
+        if let Some(first) = chars.next() {
+            out.extend(first.to_uppercase());
+            out.push_str(chars.as_str());
+        }
+    }
+    if out.is_empty() || !out.chars().all(|c| c.is_ascii_alphanumeric()) {
+        fail(&format!(
+            "variable name {name:?} does not map to a Rust identifier"
+        ));
+    }
+    out
+}
+
+/// `roller[3].innerLoad` → (`RollerInnerLoad`, 3); a scalar name → (`CamelCase`, none).
+fn variant(name: &str) -> (String, Option<usize>) {
+    if let Some(open) = name.find('[') {
+        let close = name[open..]
+            .find(']')
+            .map(|c| open + c)
+            .unwrap_or_else(|| fail(&format!("variable {name}: unbalanced [")));
+        let index: usize = name[open + 1..close]
+            .parse()
+            .unwrap_or_else(|_| fail(&format!("variable {name}: array index is not a number")));
+        if index == 0 {
+            fail(&format!("variable {name}: array indices are 1-based"));
+        }
+        let rest = &name[close + 1..];
+        let joined = format!("{}{}", &name[..open], rest);
+        (camel_case(&joined), Some(index))
+    } else {
+        (camel_case(name), None)
+    }
+}
+
+fn start_literal(declared: &Declared) -> String {
+    let Some(start) = &declared.start else {
+        return "None".into();
+    };
+    let bad = || -> ! { fail(&format!("variable {}: bad start {start:?}", declared.name)) };
+    match declared.value_type.as_str() {
+        "Real" => {
+            let value: f64 = start.parse().unwrap_or_else(|_| bad());
+            format!("Some(Value::Real({value:?}))")
+        }
+        "Integer" => {
+            let value: i32 = start.parse().unwrap_or_else(|_| bad());
+            format!("Some(Value::Integer({value}))")
+        }
+        "Boolean" => match start.as_str() {
+            "true" | "1" => "Some(Value::Boolean(true))".into(),
+            "false" | "0" => "Some(Value::Boolean(false))".into(),
+            _ => bad(),
+        },
+        _ => format!("Some(Value::String({start:?}))"),
+    }
+}
+
+fn enum_literal(kind: &str, value: &str, allowed: &[&str], name: &str) -> String {
+    if !allowed.contains(&value) {
+        fail(&format!("variable {name}: unknown {kind} {value:?}"));
+    }
+    camel_case(value)
+}
+
+fn generate(guid: &str, model_identifier: &str, variables: &[Declared]) -> String {
+    let mut seen_references = BTreeMap::new();
+    let mut seen_names = HashSet::new();
+    for v in variables {
+        if let Some(other) = seen_references.insert(v.value_reference, &v.name) {
+            fail(&format!(
+                "duplicate valueReference {}: {other} and {}",
+                v.value_reference, v.name
+            ));
+        }
+        if !seen_names.insert(&v.name) {
+            fail(&format!("duplicate variable name {}", v.name));
+        }
+    }
+
+    let mut code = String::new();
+    writeln!(
+        code,
+        "// Generated by build.rs from {XML_PATH}. Do not edit."
+    )
+    .unwrap();
+    writeln!(
+        code,
+        "/// The GUID of the model description (also in the XML)."
+    )
+    .unwrap();
+    writeln!(code, "pub const GUID: &str = {guid:?};").unwrap();
+    writeln!(
+        code,
+        "/// The CoSimulation modelIdentifier (the library's base name)."
+    )
+    .unwrap();
+    writeln!(
+        code,
+        "pub const MODEL_IDENTIFIER: &str = {model_identifier:?};"
+    )
+    .unwrap();
+
+    // The enum: one variant per scalar, one per array field (carrying the 1-based index).
+    let mut variants: Vec<(String, bool)> = Vec::new();
+    for v in variables {
+        let (name, index) = variant(&v.name);
+        match variants.iter().find(|(n, _)| *n == name) {
+            Some((_, array)) if *array && index.is_some() => {}
+            Some(_) => fail(&format!(
+                "variable {} collides with another Rust variant {name}",
+                v.name
+            )),
+            None => variants.push((name, index.is_some())),
+        }
+    }
+    writeln!(
+        code,
+        "/// Every declared variable; array elements carry their 1-based index."
+    )
+    .unwrap();
+    writeln!(code, "#[derive(Clone, Copy, Debug, PartialEq, Eq)]").unwrap();
+    writeln!(code, "pub enum Variable {{").unwrap();
+    for (name, array) in &variants {
+        if *array {
+            writeln!(code, "    {name}(usize),").unwrap();
+        } else {
+            writeln!(code, "    {name},").unwrap();
+        }
+    }
+    writeln!(code, "}}").unwrap();
+
+    // The table, sorted by value reference for binary search.
+    let mut sorted: Vec<&Declared> = variables.iter().collect();
+    sorted.sort_by_key(|v| v.value_reference);
+    writeln!(code, "/// All variables, sorted by value reference.").unwrap();
+    // Start values are the XML's digits (e.g. pi/2 written out), not named constants.
+    writeln!(code, "#[allow(clippy::approx_constant)]").unwrap();
+    writeln!(code, "pub static VARIABLES: &[VariableInfo] = &[").unwrap();
+    for v in sorted {
+        let (variant_name, index) = variant(&v.name);
+        let variable = match index {
+            Some(k) => format!("Variable::{variant_name}({k})"),
+            None => format!("Variable::{variant_name}"),
+        };
+        let causality = enum_literal(
+            "causality",
+            &v.causality,
+            &[
+                "parameter",
+                "calculatedParameter",
+                "input",
+                "output",
+                "local",
+                "independent",
+            ],
+            &v.name,
+        );
+        let variability = enum_literal(
+            "variability",
+            &v.variability,
+            &["constant", "fixed", "tunable", "discrete", "continuous"],
+            &v.name,
+        );
+        writeln!(
+            code,
+            "    VariableInfo {{ name: {:?}, value_reference: {}, index: {}, value_type: ValueType::{}, \
+             causality: Causality::{causality}, variability: Variability::{variability}, \
+             start: {}, variable: {variable} }},",
+            v.name,
+            v.value_reference,
+            v.index,
+            v.value_type,
+            start_literal(v),
+        )
+        .unwrap();
+    }
+    writeln!(code, "];").unwrap();
+    code
+}

@@ -2,6 +2,10 @@
 //! bearing, exported as an FMI 2.0 co-simulation FMU.
 //!
 //! - [`model`]: the physics, plain safe Rust, no FMI.
-//! - `fmi2`: the FMI 2.0 C interface (all `unsafe` lives there).
+//! - [`interface`]: the variables, value references and GUID generated from
+//!   `modelDescription/modelDescription.xml`.
+//! - `fmi2`: the FMI 2.0 C interface (all `unsafe` lives there, in files named `*_unsafe.rs`).
+#![deny(unsafe_code)]
 
+pub mod interface;
 pub mod model;
