@@ -7,5 +7,6 @@
 //! - `fmi2`: the FMI 2.0 C interface (all `unsafe` lives there, in files named `*_unsafe.rs`).
 #![deny(unsafe_code)]
 
+pub mod fmi2;
 pub mod interface;
 pub mod model;

@@ -1,0 +1,798 @@
+//! The 34 exported fmi2 functions. Each is short: check the pointers it receives, build safe
+//! Rust values from them, make one call into [`Instance`] (which checks the lifecycle table and
+//! catches panics), and return the status.
+//!
+//! Common safety contract (FMI 2.0): `c` is NULL or a pointer returned by `fmi2Instantiate` and
+//! not yet freed, used by one thread at a time; every pointer with a length points to at least
+//! that many valid elements (NULL is accepted only with length 0); strings are NUL-terminated;
+//! an `fmi2FMUstate` is NULL or one this FMU returned and did not free.
+
+use std::ffi::{CStr, c_char, c_int};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use crate::interface::{Value, ValueType};
+
+use super::fmu_state::FmuState;
+use super::instance::{Instance, InstantiateArguments, instantiate};
+use super::state_machine::Function as F;
+use super::types::{
+    FMI2_FALSE, FMI2_TRUE, Fmi2Boolean, Fmi2Byte, Fmi2CallbackFunctions, Fmi2Component,
+    Fmi2FmuState, Fmi2Integer, Fmi2Real, Fmi2Status, Fmi2String, Fmi2ValueReference,
+};
+
+/// The instance behind `c`, or `None` for NULL.
+///
+/// # Safety
+/// `c` is NULL or a live pointer from `fmi2Instantiate`, not aliased during the call.
+unsafe fn instance<'a>(c: Fmi2Component) -> Option<&'a mut Instance> {
+    // SAFETY: by the contract above.
+    unsafe { c.cast::<Instance>().as_mut() }
+}
+
+/// Runs `body` on the instance behind `c` through [`Instance::call`]; NULL is an Error.
+///
+/// # Safety
+/// As [`instance`].
+unsafe fn guard(
+    c: Fmi2Component,
+    function: F,
+    body: impl FnOnce(&mut Instance) -> Fmi2Status,
+) -> Fmi2Status {
+    // SAFETY: forwarded contract.
+    match unsafe { instance(c) } {
+        Some(instance) => instance.call(function, body),
+        None => Fmi2Status::Error,
+    }
+}
+
+/// A slice from a pointer and a length: `Some(&[])` for length 0 (whatever the pointer),
+/// `None` for NULL with a length > 0.
+///
+/// # Safety
+/// A non-NULL `pointer` points to `length` valid, initialised elements.
+unsafe fn slice<'a, T>(pointer: *const T, length: usize) -> Option<&'a [T]> {
+    if length == 0 {
+        Some(&[])
+    } else if pointer.is_null() {
+        None
+    } else {
+        // SAFETY: by the contract above.
+        Some(unsafe { std::slice::from_raw_parts(pointer, length) })
+    }
+}
+
+/// As [`slice`], writable.
+///
+/// # Safety
+/// A non-NULL `pointer` points to `length` valid elements, not aliased during the call.
+unsafe fn slice_mut<'a, T>(pointer: *mut T, length: usize) -> Option<&'a mut [T]> {
+    if length == 0 {
+        Some(&mut [])
+    } else if pointer.is_null() {
+        None
+    } else {
+        // SAFETY: by the contract above.
+        Some(unsafe { std::slice::from_raw_parts_mut(pointer, length) })
+    }
+}
+
+/// A copy of a C string; `None` for NULL or invalid UTF-8.
+///
+/// # Safety
+/// A non-NULL `pointer` is NUL-terminated.
+unsafe fn string(pointer: Fmi2String) -> Option<String> {
+    if pointer.is_null() {
+        return None;
+    }
+    // SAFETY: by the contract above.
+    let text = unsafe { CStr::from_ptr(pointer) };
+    text.to_str().ok().map(str::to_owned)
+}
+
+/// # Safety
+/// None: returns a pointer to a static string.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// # Safety
+/// None: returns a pointer to a static string.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// # Safety
+/// See the module's contract; `categories` holds `n_categories` C strings.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: Fmi2Component,
+    logging_on: Fmi2Boolean,
+    n_categories: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::SetDebugLogging, |instance| {
+            let Some(pointers) = slice(categories, n_categories) else {
+                return instance.null_argument(F::SetDebugLogging, "categories");
+            };
+            let mut names = Vec::with_capacity(pointers.len());
+            for &pointer in pointers {
+                match string(pointer) {
+                    Some(name) => names.push(name),
+                    None => return instance.null_argument(F::SetDebugLogging, "a category"),
+                }
+            }
+            instance.set_debug_logging(logging_on != FMI2_FALSE, &names)
+        })
+    }
+}
+
+/// Returns NULL (after logging, if a logger exists) for NULL callbacks or logger, an empty or
+/// NULL name, a foreign GUID or ModelExchange.
+///
+/// # Safety
+/// The strings are NULL or NUL-terminated; `functions` is NULL or points to an
+/// `fmi2CallbackFunctions`, copied at once.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: Fmi2String,
+    fmu_type: c_int,
+    guid: Fmi2String,
+    resource_location: Fmi2String,
+    functions: *const Fmi2CallbackFunctions,
+    _visible: Fmi2Boolean,
+    logging_on: Fmi2Boolean,
+) -> Fmi2Component {
+    let result = catch_unwind(|| {
+        // SAFETY: by the contract above; the struct is `Copy`.
+        let arguments = unsafe {
+            InstantiateArguments {
+                instance_name: string(instance_name),
+                fmu_type,
+                guid: string(guid),
+                resource_location: string(resource_location),
+                callbacks: functions.as_ref().copied(),
+                logging_on: logging_on != FMI2_FALSE,
+            }
+        };
+        instantiate(arguments)
+    });
+    match result {
+        Ok(Some(instance)) => Box::into_raw(instance).cast(),
+        _ => std::ptr::null_mut(),
+    }
+}
+
+/// Frees the instance; NULL does nothing.
+///
+/// # Safety
+/// `c` is NULL or from `fmi2Instantiate` and not used afterwards.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    // SAFETY: by the contract above, `c` came from `Box::into_raw` in fmi2Instantiate.
+    let instance = unsafe { Box::from_raw(c.cast::<Instance>()) };
+    let _ = catch_unwind(AssertUnwindSafe(move || drop(instance)));
+}
+
+/// # Safety
+/// See the module's contract.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: Fmi2Component,
+    _tolerance_defined: Fmi2Boolean,
+    _tolerance: Fmi2Real,
+    start_time: Fmi2Real,
+    stop_time_defined: Fmi2Boolean,
+    stop_time: Fmi2Real,
+) -> Fmi2Status {
+    let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::SetupExperiment, |i| {
+            i.setup_experiment(start_time, stop)
+        })
+    }
+}
+
+/// # Safety
+/// See the module's contract.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(
+            c,
+            F::EnterInitializationMode,
+            Instance::enter_initialization_mode,
+        )
+    }
+}
+
+/// # Safety
+/// See the module's contract.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(
+            c,
+            F::ExitInitializationMode,
+            Instance::exit_initialization_mode,
+        )
+    }
+}
+
+/// # Safety
+/// See the module's contract.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe { guard(c, F::Terminate, Instance::terminate) }
+}
+
+/// # Safety
+/// See the module's contract.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe { guard(c, F::Reset, Instance::reset) }
+}
+
+/// # Safety
+/// See the module's contract; `vr` and `value` hold `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::GetReal, |instance| {
+            let (Some(vr), Some(out)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
+                return instance.null_argument(F::GetReal, "vr or value");
+            };
+            instance.get(F::GetReal, ValueType::Real, vr, |k, v| {
+                if let Value::Real(x) = v {
+                    out[k] = x;
+                }
+            })
+        })
+    }
+}
+
+/// # Safety
+/// See the module's contract; `vr` and `value` hold `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Integer,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::GetInteger, |instance| {
+            let (Some(vr), Some(out)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
+                return instance.null_argument(F::GetInteger, "vr or value");
+            };
+            instance.get(F::GetInteger, ValueType::Integer, vr, |k, v| {
+                if let Value::Integer(n) = v {
+                    out[k] = n;
+                }
+            })
+        })
+    }
+}
+
+/// # Safety
+/// See the module's contract; `vr` and `value` hold `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::GetBoolean, |instance| {
+            let (Some(vr), Some(out)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
+                return instance.null_argument(F::GetBoolean, "vr or value");
+            };
+            instance.get(F::GetBoolean, ValueType::Boolean, vr, |k, v| {
+                if let Value::Boolean(b) = v {
+                    out[k] = if b { FMI2_TRUE } else { FMI2_FALSE };
+                }
+            })
+        })
+    }
+}
+
+/// There are no String variables: any value reference is an Error naming it.
+///
+/// # Safety
+/// See the module's contract; `vr` and `value` hold `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::GetString, |instance| {
+            let (Some(vr), Some(_)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
+                return instance.null_argument(F::GetString, "vr or value");
+            };
+            instance.get(F::GetString, ValueType::String, vr, |_, _| {})
+        })
+    }
+}
+
+/// # Safety
+/// See the module's contract; `vr` and `value` hold `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2Real,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::SetReal, |instance| {
+            let (Some(vr), Some(values)) = (slice(vr, nvr), slice(value, nvr)) else {
+                return instance.null_argument(F::SetReal, "vr or value");
+            };
+            instance.set(F::SetReal, ValueType::Real, vr, |k| Value::Real(values[k]))
+        })
+    }
+}
+
+/// # Safety
+/// See the module's contract; `vr` and `value` hold `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2Integer,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::SetInteger, |instance| {
+            let (Some(vr), Some(values)) = (slice(vr, nvr), slice(value, nvr)) else {
+                return instance.null_argument(F::SetInteger, "vr or value");
+            };
+            instance.set(F::SetInteger, ValueType::Integer, vr, |k| {
+                Value::Integer(values[k])
+            })
+        })
+    }
+}
+
+/// # Safety
+/// See the module's contract; `vr` and `value` hold `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2Boolean,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::SetBoolean, |instance| {
+            let (Some(vr), Some(values)) = (slice(vr, nvr), slice(value, nvr)) else {
+                return instance.null_argument(F::SetBoolean, "vr or value");
+            };
+            instance.set(F::SetBoolean, ValueType::Boolean, vr, |k| {
+                Value::Boolean(values[k] != FMI2_FALSE)
+            })
+        })
+    }
+}
+
+/// There are no String variables: any value reference is an Error naming it. The strings are
+/// not read.
+///
+/// # Safety
+/// See the module's contract; `vr` and `value` hold `nvr` elements.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2String,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::SetString, |instance| {
+            let (Some(vr), Some(_)) = (slice(vr, nvr), slice(value, nvr)) else {
+                return instance.null_argument(F::SetString, "vr or value");
+            };
+            instance.set(F::SetString, ValueType::String, vr, |_| Value::String(""))
+        })
+    }
+}
+
+/// Stores a copy of the instance in `*state`: a new FMU state if `*state` is NULL, else the one
+/// `*state` points to is overwritten.
+///
+/// # Safety
+/// See the module's contract; `state` points to an `fmi2FMUstate` (NULL or this FMU's).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::GetFmuState, |instance| {
+            let Some(slot) = state.as_mut() else {
+                return instance.null_argument(F::GetFmuState, "FMUstate");
+            };
+            match instance.fmu_state() {
+                Ok(copy) => store_state(slot, copy),
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// Puts `copy` into `*slot`: a new allocation if NULL, else in place.
+///
+/// # Safety
+/// `*slot` is NULL or an FMU state of this FMU.
+unsafe fn store_state(slot: &mut Fmi2FmuState, copy: FmuState) -> Fmi2Status {
+    match unsafe { slot.cast::<FmuState>().as_mut() } {
+        Some(existing) => *existing = copy,
+        None => *slot = Box::into_raw(Box::new(copy)).cast(),
+    }
+    Fmi2Status::Ok
+}
+
+/// The FMU state behind `state`, if not NULL.
+///
+/// # Safety
+/// `state` is NULL or an FMU state of this FMU, not freed.
+unsafe fn state_ref<'a>(state: Fmi2FmuState) -> Option<&'a FmuState> {
+    // SAFETY: by the contract above.
+    unsafe { state.cast::<FmuState>().as_ref() }
+}
+
+/// # Safety
+/// See the module's contract.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::SetFmuState, |instance| match state_ref(state) {
+            Some(state) => instance.set_fmu_state(state),
+            None => instance.fail("fmi2SetFMUstate: FMUstate is NULL"),
+        })
+    }
+}
+
+/// Frees `*state` and sets it to NULL; NULL does nothing.
+///
+/// # Safety
+/// See the module's contract; `state` is NULL or points to an `fmi2FMUstate`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: Fmi2Component,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::FreeFmuState, |_| {
+            if let Some(slot) = state.as_mut()
+                && !slot.is_null()
+            {
+                drop(Box::from_raw(slot.cast::<FmuState>()));
+                *slot = std::ptr::null_mut();
+            }
+            Fmi2Status::Ok
+        })
+    }
+}
+
+/// # Safety
+/// See the module's contract; `size` points to a `size_t`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
+    let function = F::SerializedFmuStateSize;
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, function, |instance| {
+            let (Some(state), Some(size)) = (state_ref(state), size.as_mut()) else {
+                return instance.null_argument(function, "FMUstate or size");
+            };
+            match instance.serialize_fmu_state(function, state) {
+                Ok(blob) => {
+                    *size = blob.len();
+                    Fmi2Status::Ok
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// # Safety
+/// See the module's contract; `bytes` holds `size` bytes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: usize,
+) -> Fmi2Status {
+    let function = F::SerializeFmuState;
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, function, |instance| {
+            let (Some(state), Some(out)) = (state_ref(state), slice_mut(bytes.cast::<u8>(), size))
+            else {
+                return instance.null_argument(function, "FMUstate or serializedState");
+            };
+            match instance.serialize_fmu_state(function, state) {
+                Ok(blob) if blob.len() <= out.len() => {
+                    out[..blob.len()].copy_from_slice(&blob);
+                    Fmi2Status::Ok
+                }
+                Ok(blob) => instance.fail(&format!(
+                    "fmi2SerializeFMUstate: size {size} is smaller than the {} bytes needed \
+                     (fmi2SerializedFMUstateSize)",
+                    blob.len()
+                )),
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// Makes an FMU state from a blob; a truncated, corrupted, empty or foreign blob is an Error
+/// and changes nothing.
+///
+/// # Safety
+/// See the module's contract; `bytes` holds `size` bytes; `state` points to an
+/// `fmi2FMUstate` (NULL or this FMU's).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    let function = F::DeSerializeFmuState;
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, function, |instance| {
+            let (Some(blob), Some(slot)) = (slice(bytes.cast::<u8>(), size), state.as_mut()) else {
+                return instance.null_argument(function, "serializedState or FMUstate");
+            };
+            match instance.deserialize_fmu_state(blob) {
+                Ok(copy) => store_state(slot, copy),
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// Not supported (`providesDirectionalDerivative="false"`): logs and returns fmi2Error.
+///
+/// # Safety
+/// See the module's contract; no array is read.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: Fmi2Component,
+    _v_unknown_ref: *const Fmi2ValueReference,
+    _n_unknown: usize,
+    _v_known_ref: *const Fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const Fmi2Real,
+    _dv_unknown: *mut Fmi2Real,
+) -> Fmi2Status {
+    let function = F::GetDirectionalDerivative;
+    // SAFETY: module contract.
+    unsafe { guard(c, function, |i| i.unsupported(function)) }
+}
+
+/// Not supported (`canInterpolateInputs="false"`): logs and returns fmi2Error.
+///
+/// # Safety
+/// See the module's contract; no array is read.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: Fmi2Component,
+    _vr: *const Fmi2ValueReference,
+    _nvr: usize,
+    _order: *const Fmi2Integer,
+    _value: *const Fmi2Real,
+) -> Fmi2Status {
+    let function = F::SetRealInputDerivatives;
+    // SAFETY: module contract.
+    unsafe { guard(c, function, |i| i.unsupported(function)) }
+}
+
+/// Not supported (`maxOutputDerivativeOrder="0"`): logs and returns fmi2Error.
+///
+/// # Safety
+/// See the module's contract; no array is read.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: Fmi2Component,
+    _vr: *const Fmi2ValueReference,
+    _nvr: usize,
+    _order: *const Fmi2Integer,
+    _value: *mut Fmi2Real,
+) -> Fmi2Status {
+    let function = F::GetRealOutputDerivatives;
+    // SAFETY: module contract.
+    unsafe { guard(c, function, |i| i.unsupported(function)) }
+}
+
+/// # Safety
+/// See the module's contract.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: Fmi2Component,
+    current_communication_point: Fmi2Real,
+    communication_step_size: Fmi2Real,
+    _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::DoStep, |i| {
+            i.do_step(current_communication_point, communication_step_size)
+        })
+    }
+}
+
+/// Not supported (doStep is synchronous): logs and returns fmi2Error.
+///
+/// # Safety
+/// See the module's contract.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe { guard(c, F::CancelStep, Instance::cancel_step) }
+}
+
+/// # Safety
+/// See the module's contract; `value` points to an `fmi2Status`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Status,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::GetStatus, |instance| {
+            let Some(out) = value.as_mut() else {
+                return instance.null_argument(F::GetStatus, "value");
+            };
+            match instance.get_status(kind) {
+                Ok(status) => {
+                    *out = status;
+                    Fmi2Status::Ok
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// `fmi2LastSuccessfulTime`: the time of the last successful step.
+///
+/// # Safety
+/// See the module's contract; `value` points to an `fmi2Real`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::GetRealStatus, |instance| {
+            let Some(out) = value.as_mut() else {
+                return instance.null_argument(F::GetRealStatus, "value");
+            };
+            match instance.get_real_status(kind) {
+                Ok(time) => {
+                    *out = time;
+                    Fmi2Status::Ok
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// No integer status exists: logs and returns fmi2Error.
+///
+/// # Safety
+/// See the module's contract; `value` points to an `fmi2Integer`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Integer,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::GetIntegerStatus, |instance| {
+            let Some(out) = value.as_mut() else {
+                return instance.null_argument(F::GetIntegerStatus, "value");
+            };
+            match instance.get_integer_status(kind) {
+                Ok(n) => {
+                    *out = n;
+                    Fmi2Status::Ok
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// `fmi2Terminated`: true after a diverged step (the simulation must end).
+///
+/// # Safety
+/// See the module's contract; `value` points to an `fmi2Boolean`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::GetBooleanStatus, |instance| {
+            let Some(out) = value.as_mut() else {
+                return instance.null_argument(F::GetBooleanStatus, "value");
+            };
+            match instance.get_boolean_status(kind) {
+                Ok(b) => {
+                    *out = if b { FMI2_TRUE } else { FMI2_FALSE };
+                    Fmi2Status::Ok
+                }
+                Err(status) => status,
+            }
+        })
+    }
+}
+
+/// `fmi2PendingStatus` never applies (no asynchronous step): logs and returns fmi2Error.
+///
+/// # Safety
+/// See the module's contract; `value` is not written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    _value: *mut Fmi2String,
+) -> Fmi2Status {
+    // SAFETY: module contract.
+    unsafe {
+        guard(c, F::GetStringStatus, |instance| {
+            match instance.get_string_status(kind) {
+                Ok(()) => Fmi2Status::Ok,
+                Err(status) => status,
+            }
+        })
+    }
+}

@@ -1,0 +1,585 @@
+//! One FMU instance: lifecycle, parameters and inputs, the model, time, and the safe
+//! implementation of every fmi2 function. The exports in `exports_unsafe.rs` only check
+//! pointers and call [`Instance::call`] with one of the methods here.
+//!
+//! Policy for refusals: a refused argument (illegal call sequence, unknown value reference,
+//! refused value, bad step, bad FMU state blob) returns `fmi2Error` with a log line and leaves
+//! the instance as it was, so it stays usable. Only a caught panic poisons the instance
+//! (state Error).
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use crate::interface::{self, GUID, Value, ValueType, VariableInfo};
+use crate::model::{Inputs, Model, ModelError, Outputs, Parameters};
+
+use super::fmu_state::{self, FmuState};
+use super::logging::Logger;
+use super::panic_guard::{install_quiet_panic_hook, panic_message};
+use super::state_machine::{self, Function, LifecycleState};
+use super::types::{
+    FMI2_CO_SIMULATION, FMI2_DO_STEP_STATUS, FMI2_LAST_SUCCESSFUL_TIME, FMI2_PENDING_STATUS,
+    FMI2_TERMINATED, Fmi2CallbackFunctions, Fmi2Status,
+};
+use super::variables::{self, View, WriteError};
+
+/// Relative tolerance on `currentCommunicationPoint` and `stopTime` [-], with 1 s as the
+/// smallest reference (so t = 0 is not compared exactly).
+const TIME_TOLERANCE: f64 = 1e-9;
+
+/// The arguments of `fmi2Instantiate`, strings already copied.
+pub struct InstantiateArguments {
+    pub instance_name: Option<String>,
+    pub fmu_type: i32,
+    pub guid: Option<String>,
+    pub resource_location: Option<String>,
+    pub callbacks: Option<Fmi2CallbackFunctions>,
+    pub logging_on: bool,
+}
+
+pub struct Instance {
+    logger: Logger,
+    #[allow(dead_code)] // kept for the model's resources (none today)
+    resource_location: Option<String>,
+    state: LifecycleState,
+    start_time: f64,
+    stop_time: Option<f64>,
+    /// Current time [s]: `currentCommunicationPoint + h` after each doStep, never a sum.
+    time: f64,
+    /// `fmi2Terminated`: true after a diverged step.
+    terminated: bool,
+    parameters: Parameters,
+    inputs: Inputs,
+    /// Built at ExitInitializationMode; in InitializationMode built on demand when a calculated
+    /// parameter or output is read, dropped when a value is set.
+    model: Option<Model>,
+    /// `model.outputs()` at the current time and inputs; invalidated by every set and step.
+    outputs: Option<Outputs>,
+}
+
+/// `fmi2Instantiate`: `None` (NULL) after logging, if a logger exists, for a missing logger,
+/// an empty name, a foreign GUID or ModelExchange.
+pub fn instantiate(arguments: InstantiateArguments) -> Option<Box<Instance>> {
+    install_quiet_panic_hook();
+    let callbacks = arguments.callbacks?;
+    let callback = callbacks.logger?;
+    let name = arguments.instance_name.unwrap_or_default();
+    let logger = Logger::new(
+        callback,
+        callbacks.component_environment,
+        &name,
+        arguments.logging_on,
+    );
+    let refuse = |message: String| {
+        logger.log(Fmi2Status::Error, &format!("fmi2Instantiate: {message}"));
+        None
+    };
+    if name.is_empty() {
+        return refuse("the instance name must not be empty".into());
+    }
+    if arguments.fmu_type != FMI2_CO_SIMULATION {
+        return refuse(format!(
+            "fmuType {} is not supported: this FMU offers CoSimulation (1) only",
+            arguments.fmu_type
+        ));
+    }
+    match arguments.guid.as_deref() {
+        Some(guid) if guid == GUID => {}
+        other => {
+            return refuse(format!(
+                "GUID {} does not match this FMU's {GUID}",
+                other.unwrap_or("(null)")
+            ));
+        }
+    }
+    let mut instance = Instance {
+        logger,
+        resource_location: arguments.resource_location,
+        state: LifecycleState::Instantiated,
+        start_time: 0.0,
+        stop_time: None,
+        time: 0.0,
+        terminated: false,
+        parameters: Parameters::default(),
+        inputs: Inputs::default(),
+        model: None,
+        outputs: None,
+    };
+    instance.apply_start_values();
+    instance.log_event("fmi2Instantiate: instantiated");
+    Some(Box::new(instance))
+}
+
+impl Instance {
+    /// The guard of every export: the state table, then `body` inside `catch_unwind`. A panic
+    /// is logged and poisons the instance (state Error).
+    pub fn call(
+        &mut self,
+        function: Function,
+        body: impl FnOnce(&mut Instance) -> Fmi2Status,
+    ) -> Fmi2Status {
+        install_quiet_panic_hook();
+        let result = catch_unwind(AssertUnwindSafe(|| {
+            if let Err(message) = state_machine::check(function, self.state) {
+                return self.fail(&message);
+            }
+            body(self)
+        }));
+        match result {
+            Ok(status) => status,
+            Err(payload) => {
+                self.state = LifecycleState::Error;
+                let message = format!(
+                    "{}: internal error (panic: {}); the instance is unusable until fmi2Reset",
+                    function.c_name(),
+                    panic_message(payload.as_ref())
+                );
+                // The logger itself could be what panicked: contain that too.
+                let _ = catch_unwind(AssertUnwindSafe(|| {
+                    self.logger.log(Fmi2Status::Error, &message)
+                }));
+                Fmi2Status::Error
+            }
+        }
+    }
+
+    /// Logs an Error and returns `fmi2Error`.
+    pub fn fail(&self, message: &str) -> Fmi2Status {
+        self.logger.log(Fmi2Status::Error, message);
+        Fmi2Status::Error
+    }
+
+    fn log_event(&self, message: &str) {
+        self.logger.log(Fmi2Status::Ok, message);
+    }
+
+    /// Every declared start value, through the same binding as `fmi2Set*`.
+    fn apply_start_values(&mut self) {
+        self.parameters = Parameters::default();
+        self.inputs = Inputs::default();
+        for info in interface::VARIABLES {
+            if let Some(start) = info.start {
+                // Start values are part of the contract: a refusal here is a bug in the XML.
+                variables::write(info, start, &mut self.parameters, &mut self.inputs)
+                    .unwrap_or_else(|e| panic!("start value of {} refused: {e:?}", info.name));
+            }
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[String]) -> Fmi2Status {
+        match self.logger.set_debug_logging(logging_on, categories) {
+            Ok(()) => Fmi2Status::Ok,
+            Err(unknown) => self.fail(&format!(
+                "fmi2SetDebugLogging: unknown log category {unknown:?} (declared: logEvents, \
+                 logStatusWarning, logStatusDiscard, logStatusError, logStatusFatal, logAll)"
+            )),
+        }
+    }
+
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Fmi2Status {
+        if !start_time.is_finite() {
+            return self.fail(&format!(
+                "fmi2SetupExperiment: startTime = {start_time} must be finite"
+            ));
+        }
+        if let Some(stop) = stop_time
+            && !(stop.is_finite() && stop >= start_time)
+        {
+            return self.fail(&format!(
+                "fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = \
+                 {start_time}"
+            ));
+        }
+        self.start_time = start_time;
+        self.stop_time = stop_time;
+        self.time = start_time;
+        Fmi2Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Fmi2Status {
+        self.time = self.start_time;
+        self.state = LifecycleState::InitializationMode;
+        self.log_event("fmi2EnterInitializationMode");
+        Fmi2Status::Ok
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Fmi2Status {
+        if let Err(error) = self.ensure_model() {
+            return self.fail(&format!("fmi2ExitInitializationMode: {error}"));
+        }
+        self.state = LifecycleState::StepComplete;
+        self.log_event("fmi2ExitInitializationMode: model built");
+        Fmi2Status::Ok
+    }
+
+    pub fn terminate(&mut self) -> Fmi2Status {
+        if self.state != LifecycleState::Error {
+            self.state = LifecycleState::Terminated;
+        }
+        self.log_event("fmi2Terminate");
+        Fmi2Status::Ok
+    }
+
+    /// Back to Instantiated with every start value; logging settings are kept.
+    pub fn reset(&mut self) -> Fmi2Status {
+        self.state = LifecycleState::Instantiated;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.time = 0.0;
+        self.terminated = false;
+        self.model = None;
+        self.outputs = None;
+        self.apply_start_values();
+        self.log_event("fmi2Reset: back to Instantiated with the start values");
+        Fmi2Status::Ok
+    }
+
+    /// Builds the model from the current parameters and inputs if there is none.
+    fn ensure_model(&mut self) -> Result<&Model, ModelError> {
+        if self.model.is_none() {
+            self.outputs = None;
+            self.model = Some(Model::new(self.parameters.clone(), self.inputs)?);
+        }
+        Ok(self.model.as_ref().expect("just built"))
+    }
+
+    fn lookup(
+        &self,
+        function: Function,
+        value_reference: u32,
+    ) -> Result<&'static VariableInfo, String> {
+        interface::lookup(value_reference).ok_or_else(|| {
+            format!(
+                "{}: unknown value reference {value_reference}",
+                function.c_name()
+            )
+        })
+    }
+
+    fn check_type(
+        function: Function,
+        info: &VariableInfo,
+        value_type: ValueType,
+    ) -> Result<(), String> {
+        if info.value_type == value_type {
+            Ok(())
+        } else {
+            Err(format!(
+                "{}: value reference {} ({}) is {}, not {}",
+                function.c_name(),
+                info.value_reference,
+                info.name,
+                variables::type_name(info.value_type),
+                variables::type_name(value_type)
+            ))
+        }
+    }
+
+    /// `fmi2Get*`: `store(i, value)` receives the value of `value_references[i]`.
+    pub fn get(
+        &mut self,
+        function: Function,
+        value_type: ValueType,
+        value_references: &[u32],
+        mut store: impl FnMut(usize, Value),
+    ) -> Fmi2Status {
+        for (position, &value_reference) in value_references.iter().enumerate() {
+            let info = match self.lookup(function, value_reference) {
+                Ok(info) => info,
+                Err(message) => return self.fail(&message),
+            };
+            if let Err(message) = Self::check_type(function, info, value_type) {
+                return self.fail(&message);
+            }
+            if variables::needs_model(info)
+                && let Err(message) = self.ensure_outputs()
+            {
+                return self.fail(&format!(
+                    "{}: {} cannot be computed: {message}",
+                    function.c_name(),
+                    info.name
+                ));
+            }
+            let view = View {
+                parameters: &self.parameters,
+                inputs: &self.inputs,
+                computed: self
+                    .model
+                    .as_ref()
+                    .zip(self.outputs.as_ref())
+                    .map(|(model, outputs)| (model.derived(), outputs)),
+            };
+            match variables::read(info.variable, &view) {
+                Ok(value) => store(position, value),
+                Err(message) => {
+                    return self.fail(&format!("{}: {}: {message}", function.c_name(), info.name));
+                }
+            }
+        }
+        Fmi2Status::Ok
+    }
+
+    /// Makes `self.outputs` current: builds the model lazily in InitializationMode.
+    fn ensure_outputs(&mut self) -> Result<(), String> {
+        if self.model.is_none() {
+            if self.state != LifecycleState::InitializationMode {
+                return Err(format!("no model in state {}", self.state));
+            }
+            self.ensure_model().map_err(|e| e.to_string())?;
+        }
+        if self.outputs.is_none() {
+            self.outputs = self.model.as_ref().map(Model::outputs);
+        }
+        Ok(())
+    }
+
+    /// `fmi2Set*`: `value(i)` is the value for `value_references[i]`. Values are applied one
+    /// by one; a refused one keeps its old value and ends the call with `fmi2Error`.
+    pub fn set(
+        &mut self,
+        function: Function,
+        value_type: ValueType,
+        value_references: &[u32],
+        value: impl Fn(usize) -> Value,
+    ) -> Fmi2Status {
+        for (position, &value_reference) in value_references.iter().enumerate() {
+            let info = match self.lookup(function, value_reference) {
+                Ok(info) => info,
+                Err(message) => return self.fail(&message),
+            };
+            if let Err(message) = Self::check_type(function, info, value_type) {
+                return self.fail(&message);
+            }
+            if let Err(message) = variables::check_settable(info, self.state) {
+                return self.fail(&format!("{}: {message}", function.c_name()));
+            }
+            let new_value = value(position);
+            match variables::write(info, new_value, &mut self.parameters, &mut self.inputs) {
+                Ok(()) => {}
+                Err(WriteError::Refused(error)) => {
+                    return self.fail(&format!(
+                        "{}: refused, {} keeps its value: {error}",
+                        function.c_name(),
+                        info.name
+                    ));
+                }
+                Err(error) => {
+                    return self.fail(&format!(
+                        "{}: {} (value reference {value_reference}) cannot be set: {error:?}",
+                        function.c_name(),
+                        info.name
+                    ));
+                }
+            }
+            self.outputs = None;
+            match self.state {
+                LifecycleState::StepComplete => {
+                    // Only inputs get here (fixed parameters are refused above).
+                    let inputs = self.inputs;
+                    if let Some(model) = self.model.as_mut()
+                        && let Err(error) = model.set_inputs(inputs)
+                    {
+                        return self.fail(&format!("{}: {error}", function.c_name()));
+                    }
+                }
+                _ => self.model = None,
+            }
+        }
+        Fmi2Status::Ok
+    }
+
+    /// `fmi2DoStep` from `communication_point` over `step` [s].
+    pub fn do_step(&mut self, communication_point: f64, step: f64) -> Fmi2Status {
+        if !(step.is_finite() && step > 0.0) {
+            return self.fail(&format!(
+                "fmi2DoStep: communicationStepSize = {step} must be finite and > 0"
+            ));
+        }
+        let tolerance = TIME_TOLERANCE * self.time.abs().max(1.0);
+        if !communication_point.is_finite() || (communication_point - self.time).abs() > tolerance {
+            return self.fail(&format!(
+                "fmi2DoStep: currentCommunicationPoint = {communication_point} is not the \
+                 current time {} of the FMU",
+                self.time
+            ));
+        }
+        let end = communication_point + step;
+        if let Some(stop) = self.stop_time
+            && end > stop + TIME_TOLERANCE * stop.abs().max(1.0)
+        {
+            return self.fail(&format!(
+                "fmi2DoStep: a step to t = {end} passes stopTime = {stop}"
+            ));
+        }
+        let Some(model) = self.model.as_mut() else {
+            return self.fail("fmi2DoStep: no model (internal error)");
+        };
+        self.outputs = None;
+        match model.advance(step) {
+            Ok(()) => {
+                self.time = end;
+                Fmi2Status::Ok
+            }
+            Err(error @ ModelError::Diverged { .. }) => {
+                self.state = LifecycleState::StepFailed;
+                self.terminated = true;
+                self.logger.log(
+                    Fmi2Status::Discard,
+                    &format!(
+                        "fmi2DoStep: step from t = {communication_point} s discarded, the \
+                         state of that time is kept: {error}"
+                    ),
+                );
+                Fmi2Status::Discard
+            }
+            Err(error) => self.fail(&format!("fmi2DoStep: {error}")),
+        }
+    }
+
+    pub fn cancel_step(&mut self) -> Fmi2Status {
+        self.fail("fmi2CancelStep: not supported, fmi2DoStep is synchronous")
+    }
+
+    pub fn unsupported(&mut self, function: Function) -> Fmi2Status {
+        self.fail(&format!(
+            "{}: not supported by this FMU (see the capability flags in modelDescription.xml)",
+            function.c_name()
+        ))
+    }
+
+    /// `fmi2GetStatus`: there is never an asynchronous step to ask about.
+    pub fn get_status(&mut self, kind: i32) -> Result<Fmi2Status, Fmi2Status> {
+        match kind {
+            FMI2_DO_STEP_STATUS => {
+                Err(self
+                    .fail("fmi2GetStatus(fmi2DoStepStatus): fmi2DoStep never returns fmi2Pending"))
+            }
+            other => Err(self.wrong_status_kind("fmi2GetStatus", other)),
+        }
+    }
+
+    pub fn get_real_status(&mut self, kind: i32) -> Result<f64, Fmi2Status> {
+        match kind {
+            FMI2_LAST_SUCCESSFUL_TIME => Ok(self.time),
+            other => Err(self.wrong_status_kind("fmi2GetRealStatus", other)),
+        }
+    }
+
+    pub fn get_integer_status(&mut self, kind: i32) -> Result<i32, Fmi2Status> {
+        Err(self.wrong_status_kind("fmi2GetIntegerStatus", kind))
+    }
+
+    pub fn get_boolean_status(&mut self, kind: i32) -> Result<bool, Fmi2Status> {
+        match kind {
+            FMI2_TERMINATED => Ok(self.terminated),
+            other => Err(self.wrong_status_kind("fmi2GetBooleanStatus", other)),
+        }
+    }
+
+    pub fn get_string_status(&mut self, kind: i32) -> Result<(), Fmi2Status> {
+        match kind {
+            FMI2_PENDING_STATUS => Err(self.fail(
+                "fmi2GetStringStatus(fmi2PendingStatus): fmi2DoStep never returns fmi2Pending",
+            )),
+            other => Err(self.wrong_status_kind("fmi2GetStringStatus", other)),
+        }
+    }
+
+    fn wrong_status_kind(&self, function: &str, kind: i32) -> Fmi2Status {
+        self.fail(&format!(
+            "{function}: status kind {kind} is not available through this function"
+        ))
+    }
+
+    /// `fmi2GetFMUstate`: a plain-data copy.
+    pub fn fmu_state(&self) -> Result<FmuState, Fmi2Status> {
+        let model = match &self.model {
+            Some(model) => Some(postcard::to_allocvec(&model.snapshot()).map_err(|e| {
+                self.fail(&format!(
+                    "fmi2GetFMUstate: cannot copy the model state: {e}"
+                ))
+            })?),
+            None => None,
+        };
+        Ok(FmuState {
+            lifecycle: self.state,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            terminated: self.terminated,
+            parameters: self.parameters.clone(),
+            inputs: self.inputs,
+            model,
+        })
+    }
+
+    /// `fmi2SetFMUstate`: everything is checked before anything is changed.
+    pub fn set_fmu_state(&mut self, state: &FmuState) -> Fmi2Status {
+        if matches!(
+            state.lifecycle,
+            LifecycleState::Error | LifecycleState::Fatal
+        ) {
+            return self.fail("fmi2SetFMUstate: the FMU state is of a failed instance");
+        }
+        let model = match &state.model {
+            Some(bytes) => {
+                let restored = postcard::from_bytes(bytes)
+                    .map_err(|e| e.to_string())
+                    .and_then(|snapshot| Model::restore(snapshot).map_err(|e| e.to_string()));
+                match restored {
+                    Ok(model) => Some(model),
+                    Err(message) => {
+                        return self.fail(&format!(
+                            "fmi2SetFMUstate: the model state cannot be restored: {message}"
+                        ));
+                    }
+                }
+            }
+            None => None,
+        };
+        self.state = state.lifecycle;
+        self.time = state.time;
+        self.start_time = state.start_time;
+        self.stop_time = state.stop_time;
+        self.terminated = state.terminated;
+        self.parameters = state.parameters.clone();
+        self.inputs = state.inputs;
+        self.model = model;
+        self.outputs = None;
+        self.log_event(&format!("fmi2SetFMUstate: restored at t = {} s", self.time));
+        Fmi2Status::Ok
+    }
+
+    pub fn serialize_fmu_state(
+        &self,
+        function: Function,
+        state: &FmuState,
+    ) -> Result<Vec<u8>, Fmi2Status> {
+        fmu_state::serialize(state)
+            .map_err(|message| self.fail(&format!("{}: {message}", function.c_name())))
+    }
+
+    pub fn deserialize_fmu_state(&self, blob: &[u8]) -> Result<FmuState, Fmi2Status> {
+        let state = fmu_state::deserialize(blob)
+            .map_err(|message| self.fail(&format!("fmi2DeSerializeFMUstate: {message}")))?;
+        // Check now that the model part restores, so a bad blob fails here, not at Set.
+        if let Some(bytes) = &state.model {
+            let restored = postcard::from_bytes(bytes)
+                .map_err(|e| e.to_string())
+                .and_then(|snapshot| Model::restore(snapshot).map_err(|e| e.to_string()));
+            if let Err(message) = restored {
+                return Err(self.fail(&format!(
+                    "fmi2DeSerializeFMUstate: the model state does not restore: {message}"
+                )));
+            }
+        }
+        Ok(state)
+    }
+
+    /// The message an export logs when a pointer argument is NULL with a count > 0.
+    pub fn null_argument(&self, function: Function, argument: &str) -> Fmi2Status {
+        self.fail(&format!(
+            "{}: {argument} is NULL but its length is not 0",
+            function.c_name()
+        ))
+    }
+}

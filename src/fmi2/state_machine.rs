@@ -1,0 +1,179 @@
+//! The co-simulation lifecycle: one enum of states and one table of the states each function is
+//! allowed in (FMI 2.0 section 4.2.4 as summarised in FMI.md), checked in one place:
+//! [`check`].
+
+use std::fmt;
+
+use serde::{Deserialize, Serialize};
+
+/// Lifecycle state of an instance.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum LifecycleState {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    /// Never entered: `fmi2DoStep` is synchronous. Kept so the table is the standard's.
+    StepInProgress,
+    /// A step diverged (`fmi2Discard`): outputs are those of the last successful time.
+    StepFailed,
+    /// Never entered: `fmi2CancelStep` is not supported.
+    StepCanceled,
+    Terminated,
+    /// Poisoned by a caught panic: only get, terminate, reset and free are accepted.
+    Error,
+    /// Only free is accepted (never entered by this FMU today).
+    Fatal,
+}
+
+impl fmt::Display for LifecycleState {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(self, f)
+    }
+}
+
+/// The exported functions that take an instance (`fmi2FreeInstance` is always allowed).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Function {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFmuState,
+    SetFmuState,
+    FreeFmuState,
+    SerializedFmuStateSize,
+    SerializeFmuState,
+    DeSerializeFmuState,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
+}
+
+impl Function {
+    /// The C name, for log messages.
+    pub fn c_name(self) -> &'static str {
+        use Function::*;
+        match self {
+            SetDebugLogging => "fmi2SetDebugLogging",
+            SetupExperiment => "fmi2SetupExperiment",
+            EnterInitializationMode => "fmi2EnterInitializationMode",
+            ExitInitializationMode => "fmi2ExitInitializationMode",
+            Terminate => "fmi2Terminate",
+            Reset => "fmi2Reset",
+            GetReal => "fmi2GetReal",
+            GetInteger => "fmi2GetInteger",
+            GetBoolean => "fmi2GetBoolean",
+            GetString => "fmi2GetString",
+            SetReal => "fmi2SetReal",
+            SetInteger => "fmi2SetInteger",
+            SetBoolean => "fmi2SetBoolean",
+            SetString => "fmi2SetString",
+            GetFmuState => "fmi2GetFMUstate",
+            SetFmuState => "fmi2SetFMUstate",
+            FreeFmuState => "fmi2FreeFMUstate",
+            SerializedFmuStateSize => "fmi2SerializedFMUstateSize",
+            SerializeFmuState => "fmi2SerializeFMUstate",
+            DeSerializeFmuState => "fmi2DeSerializeFMUstate",
+            GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+            SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            DoStep => "fmi2DoStep",
+            CancelStep => "fmi2CancelStep",
+            GetStatus => "fmi2GetStatus",
+            GetRealStatus => "fmi2GetRealStatus",
+            GetIntegerStatus => "fmi2GetIntegerStatus",
+            GetBooleanStatus => "fmi2GetBooleanStatus",
+            GetStringStatus => "fmi2GetStringStatus",
+        }
+    }
+}
+
+use LifecycleState as S;
+
+const ANY_BUT_FATAL: &[LifecycleState] = &[
+    S::Instantiated,
+    S::InitializationMode,
+    S::StepComplete,
+    S::StepInProgress,
+    S::StepFailed,
+    S::StepCanceled,
+    S::Terminated,
+    S::Error,
+];
+const ANY_HEALTHY: &[LifecycleState] = &[
+    S::Instantiated,
+    S::InitializationMode,
+    S::StepComplete,
+    S::StepInProgress,
+    S::StepFailed,
+    S::StepCanceled,
+    S::Terminated,
+];
+const SETTABLE: &[LifecycleState] = &[S::Instantiated, S::InitializationMode, S::StepComplete];
+const GETTABLE: &[LifecycleState] = &[
+    S::InitializationMode,
+    S::StepComplete,
+    S::StepFailed,
+    S::StepCanceled,
+    S::Terminated,
+    S::Error,
+];
+
+/// The table: the states each function is allowed in. After Error only get, terminate, reset
+/// (and free) are accepted; after Fatal only free.
+pub fn allowed_states(function: Function) -> &'static [LifecycleState] {
+    use Function::*;
+    match function {
+        SetDebugLogging => ANY_BUT_FATAL,
+        SetupExperiment | EnterInitializationMode => &[S::Instantiated],
+        ExitInitializationMode => &[S::InitializationMode],
+        Terminate => &[S::StepComplete, S::StepFailed, S::Error],
+        Reset => ANY_BUT_FATAL,
+        GetReal | GetInteger | GetBoolean | GetString => GETTABLE,
+        SetReal | SetInteger | SetBoolean | SetString => SETTABLE,
+        GetFmuState
+        | SetFmuState
+        | FreeFmuState
+        | SerializedFmuStateSize
+        | SerializeFmuState
+        | DeSerializeFmuState => ANY_HEALTHY,
+        // Unsupported: refused in every state, with their own message.
+        GetDirectionalDerivative
+        | SetRealInputDerivatives
+        | GetRealOutputDerivatives
+        | CancelStep => ANY_BUT_FATAL,
+        DoStep => &[S::StepComplete],
+        GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => {
+            &[S::StepComplete, S::StepFailed, S::Terminated]
+        }
+    }
+}
+
+/// The one place the table is checked. `Err` carries the log message.
+pub fn check(function: Function, state: LifecycleState) -> Result<(), String> {
+    if allowed_states(function).contains(&state) {
+        Ok(())
+    } else {
+        Err(format!(
+            "illegal call sequence: {} not allowed in state {state}",
+            function.c_name()
+        ))
+    }
+}

@@ -1,0 +1,276 @@
+//! The binding between the generated [`Variable`] enum and the model's fields.
+//!
+//! [`read`] and [`write`] are exhaustive `match`es on `Variable`: a variable declared in the XML
+//! without a binding here does not compile, and a binding to an undeclared variable does not
+//! either. [`check_settable`] holds FMI.md's rules on which variables may be set when.
+
+use crate::interface::{Causality, Value, ValueType, Variability, Variable, VariableInfo};
+use crate::model::{Derived, Inputs, ModelError, Outputs, Parameters};
+
+use super::state_machine::LifecycleState;
+
+/// `rollerCount` set to this value panics inside `fmi2SetInteger` (feature `panic-test` only),
+/// so tests can check that a panic is contained and poisons the instance.
+#[cfg(feature = "panic-test")]
+pub const PANIC_TEST_ROLLER_COUNT: i32 = -4242;
+
+/// What a getter reads from: the instance's parameters and inputs, and, for calculated
+/// parameters and outputs, the model's derived quantities and outputs.
+pub struct View<'a> {
+    pub parameters: &'a Parameters,
+    pub inputs: &'a Inputs,
+    pub computed: Option<(&'a Derived, &'a Outputs)>,
+}
+
+/// Whether reading this variable needs a model (calculated parameters and outputs do).
+pub fn needs_model(info: &VariableInfo) -> bool {
+    matches!(
+        info.causality,
+        Causality::Output | Causality::CalculatedParameter
+    )
+}
+
+/// Checks FMI.md's rules for setting `info` in `state`. `Err` is the log message.
+pub fn check_settable(info: &VariableInfo, state: LifecycleState) -> Result<(), String> {
+    let name = info.name;
+    let value_reference = info.value_reference;
+    match (info.causality, info.variability) {
+        (Causality::Input, _) => Ok(()),
+        (Causality::Parameter, Variability::Fixed) => match state {
+            LifecycleState::Instantiated | LifecycleState::InitializationMode => Ok(()),
+            _ => Err(format!(
+                "fixed parameter {name} (value reference {value_reference}) cannot be set in \
+                 state {state}: only before fmi2ExitInitializationMode"
+            )),
+        },
+        (Causality::Parameter, Variability::Tunable) => Ok(()),
+        (causality, _) => Err(format!(
+            "{name} (value reference {value_reference}) is a {causality:?} variable and cannot \
+             be set"
+        )),
+    }
+}
+
+/// Reads one variable. `Err` only if a model value is asked for without a model.
+pub fn read(variable: Variable, view: &View<'_>) -> Result<Value, String> {
+    use Variable as V;
+    let p = view.parameters;
+    let i = view.inputs;
+    let computed = || {
+        view.computed
+            .ok_or_else(|| "no model: it is built at fmi2ExitInitializationMode".to_string())
+    };
+    let derived = || computed().map(|(d, _)| d);
+    let outputs = || computed().map(|(_, o)| o);
+    // Per-roller values of rollers that do not exist are 0 (as declared).
+    let roller = |values: &[f64], k: usize| {
+        if k >= 1 && k <= p.roller_count {
+            values.get(k - 1).copied().unwrap_or(0.0)
+        } else {
+            0.0
+        }
+    };
+    let real = Value::Real;
+    Ok(match variable {
+        V::RollerCount => Value::Integer(i32::try_from(p.roller_count).unwrap_or(i32::MAX)),
+        V::RollerDiameter => real(p.roller_diameter),
+        V::RollerLength => real(p.roller_length),
+        V::InnerRacewayDiameter => real(p.inner_raceway_diameter),
+        V::OuterRacewayDiameter => real(p.outer_raceway_diameter),
+        V::RollerMass => real(p.roller_mass),
+        V::InnerRingMass => real(p.inner_ring_mass),
+        V::OuterRingMass => real(p.outer_ring_mass),
+        V::YoungsModulus => real(p.youngs_modulus),
+        V::PoissonRatio => real(p.poisson_ratio),
+        V::ContactDamping => real(p.contact_damping),
+        V::SupportStiffness => real(p.support_stiffness),
+        V::SupportDamping => real(p.support_damping),
+        V::WheelRadius => real(p.wheel_radius),
+        V::SubstepSize => real(p.substep_size),
+        V::ContactStiffnessOverride => real(p.contact_stiffness_override),
+        V::WheelRailConstantOverride => real(p.wheel_rail_constant_override),
+        V::StaticWheelLoadOverride => real(p.static_wheel_load_override),
+        V::FirstRollerAzimuth => real(p.first_roller_azimuth),
+        V::TractionEnabled => Value::Boolean(p.traction_enabled),
+
+        V::RadialClearance => real(derived()?.radial_clearance),
+        V::ContactStiffness => real(derived()?.contact_stiffness),
+        V::WheelRailConstant => real(derived()?.wheel_rail_constant),
+        V::StaticWheelLoad => real(derived()?.static_wheel_load),
+        V::PitchDiameter => real(2.0 * derived()?.pitch_radius),
+        V::StableSubstep => real(derived()?.stable_substep),
+
+        V::ShaftSpeed => real(i.shaft_speed),
+        V::CarBodyLoad => real(i.car_body_load),
+        V::FrameDisplacementY => real(i.frame_displacement[0]),
+        V::FrameDisplacementZ => real(i.frame_displacement[1]),
+        V::FrameVelocityY => real(i.frame_velocity[0]),
+        V::FrameVelocityZ => real(i.frame_velocity[1]),
+
+        V::OuterRingDisplacementY => real(outputs()?.outer_ring.displacement[0]),
+        V::OuterRingDisplacementZ => real(outputs()?.outer_ring.displacement[1]),
+        V::OuterRingVelocityY => real(outputs()?.outer_ring.velocity[0]),
+        V::OuterRingVelocityZ => real(outputs()?.outer_ring.velocity[1]),
+        V::OuterRingAccelerationY => real(outputs()?.outer_ring.acceleration[0]),
+        V::OuterRingAccelerationZ => real(outputs()?.outer_ring.acceleration[1]),
+        V::InnerRingDisplacementY => real(outputs()?.inner_ring.displacement[0]),
+        V::InnerRingDisplacementZ => real(outputs()?.inner_ring.displacement[1]),
+        V::InnerRingVelocityY => real(outputs()?.inner_ring.velocity[0]),
+        V::InnerRingVelocityZ => real(outputs()?.inner_ring.velocity[1]),
+        V::InnerRingAccelerationY => real(outputs()?.inner_ring.acceleration[0]),
+        V::InnerRingAccelerationZ => real(outputs()?.inner_ring.acceleration[1]),
+        V::WheelRailForce => real(outputs()?.wheel_rail_force),
+        V::SupportForceY => real(outputs()?.support_force[0]),
+        V::SupportForceZ => real(outputs()?.support_force[1]),
+        V::CageSpeed => real(outputs()?.cage_speed),
+        V::FrictionTorque => real(outputs()?.friction_torque),
+        V::MinimumRollerGap => real(outputs()?.minimum_roller_gap),
+        V::WheelRailContactLost => Value::Boolean(outputs()?.wheel_rail_contact_lost),
+        V::FrequencyShaft => real(outputs()?.frequencies.shaft),
+        V::FrequencyCage => real(outputs()?.frequencies.cage),
+        V::FrequencyVaryingCompliance => real(outputs()?.frequencies.varying_compliance),
+        V::FrequencyOuterRacePass => real(outputs()?.frequencies.outer_race_pass),
+        V::FrequencyInnerRacePass => real(outputs()?.frequencies.inner_race_pass),
+        V::FrequencyRollerSpin => real(outputs()?.frequencies.roller_spin),
+        V::RollerInnerLoad(k) => real(roller(&outputs()?.roller_inner_load, k)),
+        V::RollerOuterLoad(k) => real(roller(&outputs()?.roller_outer_load, k)),
+        V::RollerAzimuth(k) => real(roller(&outputs()?.roller_azimuth, k)),
+    })
+}
+
+/// Why a value was not written (the old value is kept in every case).
+#[derive(Debug, Clone, PartialEq)]
+pub enum WriteError {
+    /// Calculated parameters and outputs have no setter.
+    NotSettable,
+    /// The value's type is not the variable's (the caller checks this first).
+    WrongType,
+    /// The value breaks a rule (an input check, or a count that cannot be negative).
+    Refused(ModelError),
+}
+
+fn as_real(value: Value) -> Result<f64, WriteError> {
+    match value {
+        Value::Real(x) => Ok(x),
+        _ => Err(WriteError::WrongType),
+    }
+}
+
+fn as_boolean(value: Value) -> Result<bool, WriteError> {
+    match value {
+        Value::Boolean(b) => Ok(b),
+        _ => Err(WriteError::WrongType),
+    }
+}
+
+fn as_count(name: &'static str, value: Value) -> Result<usize, WriteError> {
+    let Value::Integer(n) = value else {
+        return Err(WriteError::WrongType);
+    };
+    #[cfg(feature = "panic-test")]
+    if n == PANIC_TEST_ROLLER_COUNT {
+        panic!("panic-test: {name} = {n} provokes a panic inside an FMI call");
+    }
+    usize::try_from(n).map_err(|_| {
+        WriteError::Refused(ModelError::InvalidParameter {
+            name,
+            value: f64::from(n),
+            rule: "must not be negative".into(),
+        })
+    })
+}
+
+/// An input value, checked by the model's rule for that input.
+fn as_input(name: &'static str, value: Value) -> Result<f64, WriteError> {
+    let x = as_real(value)?;
+    Inputs::check(name, x).map_err(WriteError::Refused)?;
+    Ok(x)
+}
+
+/// Writes one variable into the instance's parameters or inputs. Parameters are checked as a
+/// whole when the model is built ([`Parameters::derive`]); inputs here, one by one.
+pub fn write(
+    info: &VariableInfo,
+    value: Value,
+    parameters: &mut Parameters,
+    inputs: &mut Inputs,
+) -> Result<(), WriteError> {
+    use Variable as V;
+    let p = parameters;
+    let name = info.name;
+    match info.variable {
+        V::RollerCount => p.roller_count = as_count(name, value)?,
+        V::RollerDiameter => p.roller_diameter = as_real(value)?,
+        V::RollerLength => p.roller_length = as_real(value)?,
+        V::InnerRacewayDiameter => p.inner_raceway_diameter = as_real(value)?,
+        V::OuterRacewayDiameter => p.outer_raceway_diameter = as_real(value)?,
+        V::RollerMass => p.roller_mass = as_real(value)?,
+        V::InnerRingMass => p.inner_ring_mass = as_real(value)?,
+        V::OuterRingMass => p.outer_ring_mass = as_real(value)?,
+        V::YoungsModulus => p.youngs_modulus = as_real(value)?,
+        V::PoissonRatio => p.poisson_ratio = as_real(value)?,
+        V::ContactDamping => p.contact_damping = as_real(value)?,
+        V::SupportStiffness => p.support_stiffness = as_real(value)?,
+        V::SupportDamping => p.support_damping = as_real(value)?,
+        V::WheelRadius => p.wheel_radius = as_real(value)?,
+        V::SubstepSize => p.substep_size = as_real(value)?,
+        V::ContactStiffnessOverride => p.contact_stiffness_override = as_real(value)?,
+        V::WheelRailConstantOverride => p.wheel_rail_constant_override = as_real(value)?,
+        V::StaticWheelLoadOverride => p.static_wheel_load_override = as_real(value)?,
+        V::FirstRollerAzimuth => p.first_roller_azimuth = as_real(value)?,
+        V::TractionEnabled => p.traction_enabled = as_boolean(value)?,
+
+        V::ShaftSpeed => inputs.shaft_speed = as_input(name, value)?,
+        V::CarBodyLoad => inputs.car_body_load = as_input(name, value)?,
+        V::FrameDisplacementY => inputs.frame_displacement[0] = as_input(name, value)?,
+        V::FrameDisplacementZ => inputs.frame_displacement[1] = as_input(name, value)?,
+        V::FrameVelocityY => inputs.frame_velocity[0] = as_input(name, value)?,
+        V::FrameVelocityZ => inputs.frame_velocity[1] = as_input(name, value)?,
+
+        V::RadialClearance
+        | V::ContactStiffness
+        | V::WheelRailConstant
+        | V::StaticWheelLoad
+        | V::PitchDiameter
+        | V::StableSubstep
+        | V::OuterRingDisplacementY
+        | V::OuterRingDisplacementZ
+        | V::OuterRingVelocityY
+        | V::OuterRingVelocityZ
+        | V::OuterRingAccelerationY
+        | V::OuterRingAccelerationZ
+        | V::InnerRingDisplacementY
+        | V::InnerRingDisplacementZ
+        | V::InnerRingVelocityY
+        | V::InnerRingVelocityZ
+        | V::InnerRingAccelerationY
+        | V::InnerRingAccelerationZ
+        | V::WheelRailForce
+        | V::SupportForceY
+        | V::SupportForceZ
+        | V::CageSpeed
+        | V::FrictionTorque
+        | V::MinimumRollerGap
+        | V::WheelRailContactLost
+        | V::FrequencyShaft
+        | V::FrequencyCage
+        | V::FrequencyVaryingCompliance
+        | V::FrequencyOuterRacePass
+        | V::FrequencyInnerRacePass
+        | V::FrequencyRollerSpin
+        | V::RollerInnerLoad(_)
+        | V::RollerOuterLoad(_)
+        | V::RollerAzimuth(_) => return Err(WriteError::NotSettable),
+    }
+    Ok(())
+}
+
+/// The FMI type name, for messages.
+pub fn type_name(value_type: ValueType) -> &'static str {
+    match value_type {
+        ValueType::Real => "Real",
+        ValueType::Integer => "Integer",
+        ValueType::Boolean => "Boolean",
+        ValueType::String => "String",
+    }
+}
