@@ -1,0 +1,104 @@
+//! Writes the `.fmu` zip. Entry names use forward slashes and no `./` prefix; timestamps are
+//! fixed (1980-01-01, the zip epoch) so the same inputs give the same bytes.
+
+use std::io::{Cursor, Seek, Write};
+
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+/// The three entries of the archive, in the order they are written.
+pub struct Contents<'a> {
+    pub model_identifier: &'a str,
+    /// The model description, byte for byte (its GUID is a hash of this text).
+    pub model_description: &'a [u8],
+    pub library: &'a [u8],
+    pub documentation: &'a str,
+}
+
+/// Archive path of the shared library for `model_identifier`.
+pub fn library_entry(model_identifier: &str) -> String {
+    format!("binaries/linux64/{model_identifier}.so")
+}
+
+/// The archive as bytes.
+pub fn build(contents: &Contents) -> zip::result::ZipResult<Vec<u8>> {
+    let mut writer = ZipWriter::new(Cursor::new(Vec::new()));
+    write_entries(&mut writer, contents)?;
+    Ok(writer.finish()?.into_inner())
+}
+
+fn write_entries<W: Write + Seek>(
+    writer: &mut ZipWriter<W>,
+    contents: &Contents,
+) -> zip::result::ZipResult<()> {
+    let options = SimpleFileOptions::DEFAULT
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::DEFAULT);
+    let entries: [(String, &[u8], u32); 3] = [
+        (
+            "modelDescription.xml".to_string(),
+            contents.model_description,
+            0o644,
+        ),
+        (
+            library_entry(contents.model_identifier),
+            contents.library,
+            0o755,
+        ),
+        (
+            "documentation/index.html".to_string(),
+            contents.documentation.as_bytes(),
+            0o644,
+        ),
+    ];
+    for (name, data, mode) in entries {
+        writer.start_file(name, options.unix_permissions(mode))?;
+        writer.write_all(data)?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Read;
+
+    fn sample_archive() -> Vec<u8> {
+        build(&Contents {
+            model_identifier: "Sample_1",
+            model_description: b"<fmiModelDescription/>",
+            library: b"\x7fELF not really",
+            documentation: "<html></html>",
+        })
+        .unwrap()
+    }
+
+    #[test]
+    fn archive_holds_exactly_the_three_entries_with_their_bytes() {
+        let mut archive = zip::ZipArchive::new(Cursor::new(sample_archive())).unwrap();
+        let names: Vec<String> = archive
+            .file_names()
+            .map(|name| name.unwrap().into_owned())
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "modelDescription.xml",
+                "binaries/linux64/Sample_1.so",
+                "documentation/index.html"
+            ]
+        );
+        let mut library = Vec::new();
+        archive
+            .by_name("binaries/linux64/Sample_1.so")
+            .unwrap()
+            .read_to_end(&mut library)
+            .unwrap();
+        assert_eq!(library, b"\x7fELF not really");
+    }
+
+    #[test]
+    fn same_inputs_give_the_same_bytes() {
+        assert_eq!(sample_archive(), sample_archive());
+    }
+}
