@@ -1,0 +1,135 @@
+"""Simulate the FMU's default experiment with fmpy and look at the outer-ring vibration.
+
+Writes results/demo.csv (every output below, one row per communication point) and
+results/demo.png (vertical acceleration of the outer ring, and its squared-envelope spectrum with
+the bearing's characteristic frequencies marked), then prints a short summary.
+
+Run with `make demo`, or: .venv/bin/python examples/demo.py [path/to/AxleBoxBearing.fmu]
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import sys
+import time
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")  # no display needed
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from fmpy import read_model_description, simulate_fmu  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from envelope import peak_near, squared_envelope_spectrum  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+DEFAULT_FMU = ROOT / "target" / "fmu" / "AxleBoxBearing.fmu"
+RESULTS = ROOT / "results"
+
+ACCELERATION = "outerRing.acceleration.z"
+SIGNALS = [ACCELERATION, "outerRing.displacement.z", "wheelRailForce", "cageSpeed"]
+# Lines marked in the envelope spectrum: (label, variable, multiple of its value).
+MARKED = [
+    ("BPFO", "frequency.outerRacePass", 1.0),
+    ("BPFI", "frequency.innerRacePass", 1.0),
+    ("2×BSF", "frequency.rollerSpin", 2.0),
+    ("shaft", "frequency.shaft", 1.0),
+    ("cage", "frequency.cage", 1.0),
+]
+# Band-pass for the envelope, as fractions of the Nyquist frequency.
+BAND = (0.2, 0.8)
+
+
+def main() -> int:
+    fmu = Path(sys.argv[1]) if len(sys.argv) > 1 else DEFAULT_FMU
+    if not fmu.is_file():
+        print(f"{fmu} not found: build it with `make fmu`", file=sys.stderr)
+        return 1
+
+    model = read_model_description(str(fmu))
+    experiment = model.defaultExperiment
+    start = float(experiment.startTime or 0.0)
+    stop = float(experiment.stopTime)
+    step = float(experiment.stepSize)
+    frequencies = [v.name for v in model.modelVariables if v.name.startswith("frequency.")]
+    outputs = SIGNALS + frequencies
+
+    wall_start = time.perf_counter()
+    result = simulate_fmu(
+        str(fmu),
+        start_time=start,
+        stop_time=stop,
+        output_interval=step,
+        output=outputs,
+    )
+    wall = time.perf_counter() - wall_start
+
+    RESULTS.mkdir(exist_ok=True)
+    write_csv(RESULTS / "demo.csv", result, ["time"] + outputs)
+
+    t = result["time"]
+    acceleration = result[ACCELERATION]
+    fs = 1.0 / step
+    band = (BAND[0] * fs / 2, BAND[1] * fs / 2)
+    freqs, spectrum = squared_envelope_spectrum(acceleration, fs, band)
+    marked = [(label, factor * float(result[name][-1])) for label, name, factor in MARKED]
+    plot(RESULTS / "demo.png", t, acceleration, freqs, spectrum, marked, band)
+
+    cage_rpm = float(np.mean(result["cageSpeed"][len(t) // 2 :])) * 60 / (2 * math.pi)
+    print(f"simulated   {t[-1] - t[0]:.4g} s in {len(t) - 1} steps of {step:g} s")
+    print(f"wall time   {wall:.3g} s ({(t[-1] - t[0]) / wall:.3g}× real time)")
+    print(f"RMS {ACCELERATION} = {rms(acceleration):.4g} m/s² "
+          f"(about the mean: {rms(acceleration - acceleration.mean()):.4g} m/s²)")
+    print(f"cage speed  {cage_rpm:.6g} rpm (mean over the second half) "
+          f"vs frequency.cage {60 * float(result['frequency.cage'][-1]):.6g} rpm")
+    for label, f in marked:
+        peak_f, peak_a = peak_near(freqs, spectrum, f, 0.05)
+        print(f"{label:>6} {f:9.3f} Hz   envelope peak within ±5 %: {peak_f:9.3f} Hz, {peak_a:.3g}")
+    print(f"wrote {RESULTS / 'demo.csv'} and {RESULTS / 'demo.png'}")
+    return 0
+
+
+def rms(x) -> float:
+    x = np.asarray(x, dtype=float)
+    return float(np.sqrt(np.mean(x * x))) if x.size else math.nan
+
+
+def write_csv(path: Path, result, columns) -> None:
+    with open(path, "w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(columns)
+        for row in result:
+            writer.writerow([repr(float(row[c])) for c in columns])
+
+
+def plot(path, t, acceleration, freqs, spectrum, marked, band) -> None:
+    figure, (top, bottom) = plt.subplots(2, 1, figsize=(10, 7), constrained_layout=True)
+    top.plot(t, acceleration, linewidth=0.6)
+    top.set_xlabel("time [s]")
+    top.set_ylabel("outer ring acceleration z [m/s²]")
+    top.set_title("Outer ring (axle box) vertical acceleration")
+    top.grid(True, alpha=0.3)
+
+    bottom.plot(freqs, spectrum, linewidth=0.8, color="black")
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for (label, f), colour in zip(marked, colours):
+        if math.isfinite(f) and f > 0:
+            bottom.axvline(f, color=colour, linestyle="--", linewidth=1, label=f"{label} {f:.1f} Hz")
+    finite = [f for _, f in marked if math.isfinite(f) and f > 0]
+    upper = 1.6 * max(finite) if finite else freqs[-1]
+    bottom.set_xlim(0, min(upper, freqs[-1]) if freqs[-1] > 0 else 1)
+    bottom.set_xlabel("frequency [Hz]")
+    bottom.set_ylabel("squared envelope amplitude [(m/s²)²]")
+    bottom.set_title(f"Squared-envelope spectrum (band {band[0]:.0f}–{band[1]:.0f} Hz)")
+    bottom.grid(True, alpha=0.3)
+    bottom.legend(loc="upper right", fontsize="small")
+    figure.savefig(path, dpi=120)
+    plt.close(figure)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
