@@ -1,0 +1,95 @@
+"""Low-level driving of the FMU through fmpy's FMU2Slave, shared by the lifecycle tests and the
+helper script they run in a separate process (state_continuation.py).
+
+Values are compared bit for bit, so everything here is deterministic: fixed start time, fixed step,
+time of step n computed as start + n * h (never accumulated).
+"""
+
+from __future__ import annotations
+
+from ctypes import byref
+
+from fmpy import read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    calloc,
+    free,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+
+STEP = 1e-4
+
+
+class LogCapture:
+    """FMI logger that records (status, category, message) of every call.
+
+    fmpy's native proxy formats the variadic message ("%s" + argument) before calling Python,
+    so the message recorded is the text the FMU meant.
+    """
+
+    def __init__(self):
+        self.records: list[tuple[int, str, str]] = []
+        self.callbacks = fmi2CallbackFunctions()
+        # Keep a reference to the ctypes function: it must outlive the FMU instance.
+        self._logger = fmi2CallbackLoggerTYPE(self._log)
+        self.callbacks.logger = self._logger
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        from fmpy.logging import addLoggerProxy
+
+        addLoggerProxy(byref(self.callbacks))
+
+    def _log(self, environment, instance_name, status, category, message):
+        decode = lambda b: b.decode("utf-8", "replace") if b is not None else ""  # noqa: E731
+        self.records.append((int(status), decode(category), decode(message)))
+
+    def messages(self) -> list[str]:
+        return [message for _, _, message in self.records]
+
+
+def real_outputs(model_description):
+    """(names, value references) of every Real output, in XML order."""
+    variables = [
+        v for v in model_description.modelVariables if v.causality == "output" and v.type == "Real"
+    ]
+    return [v.name for v in variables], [v.valueReference for v in variables]
+
+
+def open_slave(unzipdir, model_description=None, guid=None, log=None, instance_name="bearing"):
+    """Load and instantiate (with logging on); the caller initializes."""
+    if model_description is None:
+        model_description = read_model_description(str(unzipdir), validate=False)
+    slave = FMU2Slave(
+        guid=guid if guid is not None else model_description.guid,
+        unzipDirectory=str(unzipdir),
+        modelIdentifier=model_description.coSimulation.modelIdentifier,
+        instanceName=instance_name,
+    )
+    try:
+        slave.instantiate(callbacks=log.callbacks if log else None, loggingOn=True)
+    except Exception:
+        slave.freeLibrary()
+        raise
+    return slave
+
+
+def initialize(slave, start=0.0):
+    slave.setupExperiment(startTime=start)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+
+
+def run_steps(slave, vrs, first_step, count, start=0.0, step=STEP):
+    """Do `count` steps, starting at step number `first_step`; outputs after each step."""
+    rows = []
+    for n in range(first_step, first_step + count):
+        slave.doStep(currentCommunicationPoint=start + n * step, communicationStepSize=step)
+        rows.append(slave.getReal(vrs))
+    return rows
+
+
+def as_hex(rows) -> list[str]:
+    return [" ".join(float(v).hex() for v in row) for row in rows]

@@ -1,0 +1,180 @@
+"""The archive, the binary and the model description, checked without running the model."""
+
+from __future__ import annotations
+
+import hashlib
+import re
+import subprocess
+import xml.etree.ElementTree as ET
+import zipfile
+from collections import Counter
+from html.parser import HTMLParser
+
+FMI2_FUNCTIONS = [
+    # common to Model Exchange and Co-Simulation (25)
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    # Co-Simulation only (9)
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+]
+assert len(set(FMI2_FUNCTIONS)) == 34
+
+# Libraries every Linux process has anyway; anything else would have to ship inside the FMU.
+ALLOWED_NEEDED = re.compile(
+    r"^(libc\.so|libm\.so|libgcc_s\.so|ld-linux[-\w]*\.so|libpthread\.so|libdl\.so|librt\.so)"
+)
+TYPE_ELEMENTS = ("Real", "Integer", "Boolean", "String", "Enumeration")
+
+
+def scalar_variables(xml_text):
+    """(name, value reference, type element, unit) per ScalarVariable; unit via declaredType."""
+    root = ET.fromstring(xml_text)
+    type_units = {}
+    for simple_type in root.iter("SimpleType"):
+        for element in simple_type:
+            type_units[simple_type.get("name")] = element.get("unit", "")
+    variables = []
+    for variable in root.find("ModelVariables"):
+        element = next(child for child in variable if child.tag in TYPE_ELEMENTS)
+        unit = element.get("unit") or type_units.get(element.get("declaredType"), "")
+        variables.append((variable.get("name"), variable.get("valueReference"), element.tag, unit))
+    return variables
+
+
+def test_fmpy_validation_reports_no_problem(fmu_path):
+    from fmpy.validation import validate_fmu
+
+    problems = validate_fmu(str(fmu_path))
+    assert problems == [], "\n".join(problems)
+
+
+def test_archive_holds_exactly_the_three_entries(fmu_path, model_description):
+    identifier = model_description.coSimulation.modelIdentifier
+    with zipfile.ZipFile(fmu_path) as archive:
+        names = archive.namelist()
+        assert archive.testzip() is None
+    assert sorted(names) == sorted(
+        ["modelDescription.xml", f"binaries/linux64/{identifier}.so", "documentation/index.html"]
+    )
+
+
+def test_library_exports_all_34_fmi2_functions_and_no_others(library_path):
+    listing = subprocess.run(
+        ["nm", "-D", "--defined-only", str(library_path)], capture_output=True, text=True, check=True
+    ).stdout
+    exported = {fields[-1] for fields in map(str.split, listing.splitlines()) if fields}
+    missing = [name for name in FMI2_FUNCTIONS if name not in exported]
+    assert not missing, f"not exported: {missing}"
+    extra = sorted(name for name in exported if name.startswith("fmi2") and name not in FMI2_FUNCTIONS)
+    assert not extra, f"unexpected fmi2 symbols: {extra}"
+
+
+def test_library_needs_only_the_system_libraries(library_path):
+    dynamic = subprocess.run(
+        ["readelf", "-d", str(library_path)], capture_output=True, text=True, check=True
+    ).stdout
+    needed = re.findall(r"\(NEEDED\)\s+Shared library: \[([^\]]+)\]", dynamic)
+    assert needed, "readelf found no NEEDED entries"
+    foreign = [name for name in needed if not ALLOWED_NEEDED.match(name)]
+    assert not foreign, f"links libraries an importer may not have: {foreign}"
+
+
+def test_value_references_are_unique(xml_text):
+    variables = scalar_variables(xml_text)
+    counts = Counter(vr for _, vr, _, _ in variables)
+    duplicated = {
+        vr: [name for name, v, _, _ in variables if v == vr] for vr, n in counts.items() if n > 1
+    }
+    assert not duplicated, f"value references used more than once: {duplicated}"
+
+
+def test_guid_is_the_hash_of_the_rest_of_the_file(xml_text):
+    guid_attribute = re.compile(r'(\sguid=")([^"]*)(")')
+    match = guid_attribute.search(xml_text)
+    assert match, "no guid attribute"
+    blanked = guid_attribute.sub(r"\1\3", xml_text, count=1)
+    digest = hashlib.sha256(blanked.encode("utf-8")).hexdigest()[:32]
+    expected = "{%s-%s-%s-%s-%s}" % (
+        digest[:8], digest[8:12], digest[12:16], digest[16:20], digest[20:32]
+    )
+    assert match.group(2) == expected, "stale GUID: run python3 tools/guid.py update ..."
+
+
+def test_guid_is_compiled_into_the_library(library_path, model_description):
+    found = model_description.guid.encode("ascii") in library_path.read_bytes()
+    assert found, f"GUID {model_description.guid} of the XML is not in {library_path.name}"
+
+
+class VariableTable(HTMLParser):
+    """Rows of <table class="variables"> as lists of cell texts (header row included)."""
+
+    def __init__(self):
+        super().__init__()
+        self.rows, self._in_table, self._cell = [], False, None
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "table" and ("class", "variables") in attrs:
+            self._in_table = True
+        elif self._in_table and tag == "tr":
+            self.rows.append([])
+        elif self._in_table and tag in ("td", "th"):
+            self._cell = []
+
+    def handle_endtag(self, tag):
+        if tag == "table":
+            self._in_table = False
+        elif self._in_table and tag in ("td", "th") and self._cell is not None:
+            self.rows[-1].append("".join(self._cell).strip())
+            self._cell = None
+
+    def handle_data(self, data):
+        if self._cell is not None:
+            self._cell.append(data)
+
+
+def test_documentation_lists_every_variable_with_its_unit(fmu_path, xml_text, model_description):
+    with zipfile.ZipFile(fmu_path) as archive:
+        html = archive.read("documentation/index.html").decode("utf-8")
+    for text in (model_description.modelName, model_description.guid, "simulate_fmu"):
+        assert text in html
+    table = VariableTable()
+    table.feed(html)
+    header, rows = table.rows[0], table.rows[1:]
+    name_column, unit_column = header.index("Name"), header.index("Unit")
+    documented = {row[name_column]: row[unit_column] for row in rows}
+    variables = scalar_variables(xml_text)
+    assert len(rows) == len(variables) == len(documented)
+    for name, _, _, unit in variables:
+        assert name in documented, f"{name} missing from the documentation"
+        assert documented[name] == unit, f"{name}: documented unit {documented[name]!r}, XML {unit!r}"
