@@ -22,6 +22,7 @@ matplotlib.use("Agg")  # no display needed
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from fmpy import read_model_description, simulate_fmu  # noqa: E402
+from fmpy.model_description import ValidationError  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from envelope import peak_near, squared_envelope_spectrum  # noqa: E402
@@ -50,7 +51,14 @@ def main() -> int:
         print(f"{fmu} not found: build it with `make fmu`", file=sys.stderr)
         return 1
 
-    model = read_model_description(str(fmu))
+    # A validation problem is reported loudly but does not stop the demo (the tests fail on it).
+    validate = True
+    try:
+        model = read_model_description(str(fmu))
+    except ValidationError as error:
+        print(f"warning: fmpy validation: {error}\nsimulating anyway", file=sys.stderr)
+        model = read_model_description(str(fmu), validate=False)
+        validate = False
     experiment = model.defaultExperiment
     start = float(experiment.startTime or 0.0)
     stop = float(experiment.stopTime)
@@ -65,6 +73,7 @@ def main() -> int:
         stop_time=stop,
         output_interval=step,
         output=outputs,
+        validate=validate,
     )
     wall = time.perf_counter() - wall_start
 
@@ -86,9 +95,13 @@ def main() -> int:
           f"(about the mean: {rms(acceleration - acceleration.mean()):.4g} m/s²)")
     print(f"cage speed  {cage_rpm:.6g} rpm (mean over the second half) "
           f"vs frequency.cage {60 * float(result['frequency.cage'][-1]):.6g} rpm")
+    bin_width = freqs[1] - freqs[0] if len(freqs) > 1 else math.inf
     for label, f in marked:
-        peak_f, peak_a = peak_near(freqs, spectrum, f, 0.05)
-        print(f"{label:>6} {f:9.3f} Hz   envelope peak within ±5 %: {peak_f:9.3f} Hz, {peak_a:.3g}")
+        # ±5 %, widened to at least 1.5 bins on each side for short runs.
+        window = max(0.05, 1.5 * bin_width / f) if f > 0 else 0.05
+        peak_f, peak_a = peak_near(freqs, spectrum, f, window)
+        found = f"{peak_f:9.3f} Hz, amplitude {peak_a:.3g}" if peak_a > 0 else "no line"
+        print(f"{label:>6} {f:9.3f} Hz   envelope peak within ±{100 * window:.0f} %: {found}")
     print(f"wrote {RESULTS / 'demo.csv'} and {RESULTS / 'demo.png'}")
     return 0
 
@@ -122,6 +135,7 @@ def plot(path, t, acceleration, freqs, spectrum, marked, band) -> None:
     finite = [f for _, f in marked if math.isfinite(f) and f > 0]
     upper = 1.6 * max(finite) if finite else freqs[-1]
     bottom.set_xlim(0, min(upper, freqs[-1]) if freqs[-1] > 0 else 1)
+    bottom.set_ylim(bottom=0)
     bottom.set_xlabel("frequency [Hz]")
     bottom.set_ylabel("squared envelope amplitude [(m/s²)²]")
     bottom.set_title(f"Squared-envelope spectrum (band {band[0]:.0f}–{band[1]:.0f} Hz)")

@@ -78,7 +78,8 @@ def peak_near(freqs, spectrum, f: float, rel_window: float):
     Returns:
         (frequency [Hz], amplitude). The maximum bin k and its neighbours a, b, c are fitted by a
         parabola: offset p = (a - c) / (2 (a - 2b + c)) bins, clamped to ±0.5, and the peak value
-        b - (a - c) p / 4. (nan, 0.0) if the window holds no bin or f is not a positive number.
+        b - (a - c) p / 4. (nan, 0.0) if the window holds no bin, the spectrum there is not
+        positive (no line at all), or f is not a positive number.
     """
     freqs = np.asarray(freqs, dtype=float)
     spectrum = np.asarray(spectrum, dtype=float)
@@ -89,6 +90,8 @@ def peak_near(freqs, spectrum, f: float, rel_window: float):
         return math.nan, 0.0
     k = int(inside[np.argmax(spectrum[inside])])
     b = spectrum[k]
+    if not b > 0:
+        return math.nan, 0.0
     if k == 0 or k == freqs.size - 1:
         return float(freqs[k]), float(b)
     a, c = spectrum[k - 1], spectrum[k + 1]

@@ -7,7 +7,7 @@ time of step n computed as start + n * h (never accumulated).
 
 from __future__ import annotations
 
-from ctypes import byref
+from ctypes import CFUNCTYPE, c_char_p, c_int, c_void_p, cast
 
 from fmpy import read_model_description
 from fmpy.fmi2 import (
@@ -23,28 +23,43 @@ from fmpy.fmi2 import (
 STEP = 1e-4
 
 
-class LogCapture:
-    """FMI logger that records (status, category, message) of every call.
+# The FMU calls the variadic logger as logger(env, name, status, category, "%s", message).
+# ctypes cannot declare a variadic callback, but on the linux64 calling conventions (x86-64 SysV,
+# AArch64) the first variadic pointer argument arrives where a sixth fixed one would, so a
+# six-argument callback receives the message itself.
+#
+# Not fmpy.logging.addLoggerProxy: its native proxy keeps ONE process-wide pointer to the Python
+# logger, and fmpy's own default callbacks also go through that proxy. Registering a short-lived
+# logger there left the default callbacks calling a freed ctypes function once the test that
+# owned it had finished: a segfault in a later test, depending on test order.
+_LoggerWithFirstArgument = CFUNCTYPE(None, c_void_p, c_char_p, c_int, c_char_p, c_char_p, c_char_p)
 
-    fmpy's native proxy formats the variadic message ("%s" + argument) before calling Python,
-    so the message recorded is the text the FMU meant.
+
+class LogCapture:
+    """FMI logger that records (status, category, message) of every call on its instances.
+
+    Keep the LogCapture alive as long as any instance created with its callbacks.
     """
 
     def __init__(self):
         self.records: list[tuple[int, str, str]] = []
+        self._logger = _LoggerWithFirstArgument(self._log)
         self.callbacks = fmi2CallbackFunctions()
-        # Keep a reference to the ctypes function: it must outlive the FMU instance.
-        self._logger = fmi2CallbackLoggerTYPE(self._log)
-        self.callbacks.logger = self._logger
+        self.callbacks.logger = cast(self._logger, fmi2CallbackLoggerTYPE)
         self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        from fmpy.logging import addLoggerProxy
 
-        addLoggerProxy(byref(self.callbacks))
+    def _log(self, environment, instance_name, status, category, message_format, argument):
+        def decode(b):
+            return b.decode("utf-8", "replace") if b is not None else ""
 
-    def _log(self, environment, instance_name, status, category, message):
-        decode = lambda b: b.decode("utf-8", "replace") if b is not None else ""  # noqa: E731
-        self.records.append((int(status), decode(category), decode(message)))
+        if message_format == b"%s":
+            message = decode(argument)
+        elif b"%" not in (message_format or b""):
+            message = decode(message_format)  # a plain message with no arguments
+        else:
+            message = f"<unformatted: {decode(message_format)!r}>"
+        self.records.append((int(status), decode(category), message))
 
     def messages(self) -> list[str]:
         return [message for _, _, message in self.records]

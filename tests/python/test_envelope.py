@@ -53,3 +53,5 @@ def test_peak_near_without_bins_in_the_window():
     freqs = np.array([0.0, 10.0, 20.0])
     assert math.isnan(peak_near(freqs, np.ones(3), 5.0, 0.1)[0])
     assert math.isnan(peak_near(freqs, np.ones(3), -1.0, 0.1)[0])
+    f, amplitude = peak_near(freqs, np.zeros(3), 10.0, 0.1)  # a flat zero spectrum has no line
+    assert math.isnan(f) and amplitude == 0.0

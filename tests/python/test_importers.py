@@ -32,6 +32,7 @@ def simulate_with_fmpy(fmu_path, start, step):
         stop_time=start + STEPS * step,
         output_interval=step,
         output=COMPARED,
+        validate=False,  # validation has its own test (test_package.py)
     )
     return result["time"], {name: result[name] for name in COMPARED}
 

@@ -38,7 +38,7 @@ def test_do_step_before_initialization_is_an_error_naming_function_and_state(
         lines = [m for status, _, m in log.records if "fmi2DoStep" in m]
         assert lines, f"no log line names fmi2DoStep: {log.records}"
         assert any("instantiated" in line.lower() for line in lines), lines
-        assert all(m != "%s" for m in log.messages()), "logger got the raw format string"
+        assert not any(m.startswith("<unformatted") for m in log.messages()), log.records
     finally:
         slave.freeInstance()
 
