@@ -39,9 +39,11 @@ def simulate_with_fmpy(fmu_path, start, step):
 
 def simulate_with_libcosim(fmu_path, step, value_references):
     from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
 
+    log_output_level(CosimLogLevel.WARNING)  # libcosim's debug chatter would bury a failure
     step_ns = round(step * 1e9)
     assert step_ns * 1e-9 == step or abs(step_ns * 1e-9 - step) < 1e-12 * step
     execution = CosimExecution.from_step_size(step_size=step_ns)
