@@ -131,14 +131,20 @@ fn parse(text: &str) -> (String, String, Vec<Declared>) {
                     let type_name = type_name.to_owned();
                     if !matches!(
                         type_name.as_str(),
-                        "Real" | "Integer" | "Boolean" | "String"
+                        "Real" | "Integer" | "Boolean" | "String" | "Enumeration"
                     ) {
                         fail(&format!(
-                            "variable {} has type {type_name}: only Real, Integer, Boolean and \
-                             String are supported",
+                            "variable {} has type {type_name}: only Real, Integer, Boolean, \
+                             String and Enumeration are supported",
                             declared.name
                         ));
                     }
+                    // FMI 2.0: enumerations are read and written with fmi2Get/SetInteger.
+                    let type_name = if type_name == "Enumeration" {
+                        "Integer".to_owned()
+                    } else {
+                        type_name
+                    };
                     if !declared.value_type.is_empty() {
                         fail(&format!("variable {} has two type elements", declared.name));
                     }

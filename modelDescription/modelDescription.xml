@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AxleBoxBearing"
-  guid="{d6718f52-9351-a172-4b1c-0ba56d23dbc4}"
+  guid="{baa2bdce-fcec-38ac-a0ac-30a01b2f613f}"
   description="Gupta-type dynamic model of a high-speed-train axle-box cylindrical roller bearing (rollers, rings, housing support, Hertzian wheel-rail contact). Frame: X shaft axis, Y horizontal, Z vertical up; azimuth from +Y towards +Z; load zone at the top."
   version="0.1.0"
   generationTool="AxleBoxBearing (hand-maintained XML; build.rs generates the Rust binding)"
@@ -81,6 +81,9 @@
     <SimpleType name="Length">
       <Real quantity="Length" unit="m" displayUnit="mm"/>
     </SimpleType>
+    <SimpleType name="Distance">
+      <Real quantity="Length" unit="m"/>
+    </SimpleType>
     <SimpleType name="Velocity">
       <Real quantity="Velocity" unit="m/s"/>
     </SimpleType>
@@ -122,6 +125,20 @@
     </SimpleType>
     <SimpleType name="WheelRailConstant">
       <Real quantity="HertzWheelRailConstant" unit="m/N2/3"/>
+    </SimpleType>
+    <SimpleType name="TrackSource">
+      <Enumeration quantity="TrackSource">
+        <Item name="none" value="1" description="Smooth track: TI = 0"/>
+        <Item name="germanLowDisturbance" value="2" description="Generated from the German high-speed low-disturbance spectrum (A_v = 4.032e-7 m rad)"/>
+        <Item name="germanHighDisturbance" value="3" description="Generated from the German high-speed high-disturbance spectrum (A_v = 1.080e-6 m rad)"/>
+        <Item name="external" value="4" description="Read from the input trackIrregularity"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="WheelRailMode">
+      <Enumeration quantity="WheelRailMode">
+        <Item name="hertz" value="1" description="Hertz contact of Eq. 13 with the track irregularity"/>
+        <Item name="external" value="2" description="The input wheelRailForce.input (a vehicle-track model computes the contact)"/>
+      </Enumeration>
     </SimpleType>
   </TypeDefinitions>
 
@@ -330,7 +347,7 @@
       <Real declaredType="AngularVelocity"/>
     </ScalarVariable>
     <!-- 49 -->
-    <ScalarVariable name="frictionTorque" valueReference="124" causality="output" variability="continuous" initial="calculated" description="Friction torque of the bearing about +X, opposing the shaft rotation">
+    <ScalarVariable name="frictionTorque" valueReference="124" causality="output" variability="continuous" initial="calculated" description="Torque about +X the shaft drive must supply to hold the prescribed speed against the roller traction on the inner ring (positive resists a positive shaftSpeed)">
       <Real declaredType="Torque"/>
     </ScalarVariable>
     <!-- 50 -->
@@ -338,7 +355,7 @@
       <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- 51 -->
-    <ScalarVariable name="wheelRailContactLost" valueReference="126" causality="output" variability="continuous" initial="calculated" description="True while the wheel has lost contact with the rail">
+    <ScalarVariable name="wheelRailContactLost" valueReference="126" causality="output" variability="discrete" initial="calculated" description="True when the wheel-rail contact is lost at this communication point or was lost at any substep of the last step (P = 0); a warning is logged the first time">
       <Boolean/>
     </ScalarVariable>
     <!-- 52 -->
@@ -845,6 +862,106 @@
     <ScalarVariable name="roller[40].azimuth" valueReference="3040" causality="output" variability="continuous" initial="calculated" description="Azimuth of roller 40 about +X from +Y towards +Z (load zone at the top, pi/2; 0 for k &gt; rollerCount)">
       <Real declaredType="Angle"/>
     </ScalarVariable>
+    <!-- 178 -->
+    <ScalarVariable name="outerRaceDefect.width" valueReference="50" causality="parameter" variability="fixed" initial="exact" description="Width W_d of the outer-race defect (Eqs. 14-18); 0 = no defect; must be smaller than rollerDiameter">
+      <Real declaredType="Length" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- 179 -->
+    <ScalarVariable name="outerRaceDefect.angularPosition" valueReference="51" causality="parameter" variability="fixed" initial="exact" description="Angle phi0 where the outer-race defect zone starts, from +Y towards +Z (pi/2 = top, the load-zone centre); the zone extends towards +theta; fixed in space. The paper's 5.5 rad reads 2 pi - 5.5 = 0.783 rad here">
+      <Real declaredType="Angle" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- 180 -->
+    <ScalarVariable name="innerRaceDefect.width" valueReference="52" causality="parameter" variability="fixed" initial="exact" description="Width W_d of the inner-race defect; 0 = no defect; must be smaller than rollerDiameter">
+      <Real declaredType="Length" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- 181 -->
+    <ScalarVariable name="innerRaceDefect.angularPosition" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="Angle phi0 of the inner-race defect zone at t = 0, from +Y towards +Z; it turns with the shaft">
+      <Real declaredType="Angle" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- 182 -->
+    <ScalarVariable name="rollerDefect.width" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="Width W_d of the defect on one roller (Eqs. 19-24); 0 = no defect; must be smaller than rollerDiameter">
+      <Real declaredType="Length" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- 183 -->
+    <ScalarVariable name="rollerDefect.roller" valueReference="55" causality="parameter" variability="fixed" initial="exact" description="Which roller carries the defect, 1-based (1..rollerCount); at t = 0 the defect faces the outer race">
+      <Integer start="1" min="1" max="40"/>
+    </ScalarVariable>
+    <!-- 184 -->
+    <ScalarVariable name="track.source" valueReference="60" causality="parameter" variability="fixed" initial="exact" description="Where the track irregularity TI comes from: none, a generated German spectrum, or the input trackIrregularity">
+      <Enumeration declaredType="TrackSource" start="1"/>
+    </ScalarVariable>
+    <!-- 185 -->
+    <ScalarVariable name="track.seed" valueReference="61" causality="parameter" variability="fixed" initial="exact" description="Seed of the random phases of a generated track (same seed = same track at any speed)">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 186 -->
+    <ScalarVariable name="track.wavelengthMin" valueReference="62" causality="parameter" variability="fixed" initial="exact" description="Shortest wavelength of a generated track">
+      <Real declaredType="Distance" start="1"/>
+    </ScalarVariable>
+    <!-- 187 -->
+    <ScalarVariable name="track.wavelengthMax" valueReference="63" causality="parameter" variability="fixed" initial="exact" description="Longest wavelength of a generated track">
+      <Real declaredType="Distance" start="80"/>
+    </ScalarVariable>
+    <!-- 188 -->
+    <ScalarVariable name="track.length" valueReference="64" causality="parameter" variability="fixed" initial="exact" description="Length of a generated track; beyond it the track repeats (it is periodic by construction)">
+      <Real declaredType="Distance" start="4096"/>
+    </ScalarVariable>
+    <!-- 189 -->
+    <ScalarVariable name="wheelRail.mode" valueReference="65" causality="parameter" variability="fixed" initial="exact" description="Wheel-rail force from the Hertz contact of Eq. 13 or from the input wheelRailForce.input">
+      <Enumeration declaredType="WheelRailMode" start="1"/>
+    </ScalarVariable>
+    <!-- 190 -->
+    <ScalarVariable name="outerRaceDefect.depth" valueReference="36" causality="calculatedParameter" variability="fixed" initial="calculated" description="Depth H = r_b - sqrt(r_b^2 - (W_d/2)^2) of the outer-race defect (Eq. 16); 0 if none">
+      <Real declaredType="Length" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- 191 -->
+    <ScalarVariable name="outerRaceDefect.angularExtent" valueReference="37" causality="calculatedParameter" variability="fixed" initial="calculated" description="Angular extent phi_d = W_d / R_o of the outer-race defect (Eq. 17); 0 if none">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 192 -->
+    <ScalarVariable name="innerRaceDefect.depth" valueReference="38" causality="calculatedParameter" variability="fixed" initial="calculated" description="Depth H of the inner-race defect (Eq. 16); 0 if none">
+      <Real declaredType="Length" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- 193 -->
+    <ScalarVariable name="innerRaceDefect.angularExtent" valueReference="39" causality="calculatedParameter" variability="fixed" initial="calculated" description="Angular extent phi_d = W_d / R_i of the inner-race defect (Eq. 17); 0 if none">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 194 -->
+    <ScalarVariable name="rollerDefect.depthOuter" valueReference="56" causality="calculatedParameter" variability="fixed" initial="calculated" description="Depth H of the roller defect against the outer race (Eq. 21); 0 if none">
+      <Real declaredType="Length" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- 195 -->
+    <ScalarVariable name="rollerDefect.depthInner" valueReference="57" causality="calculatedParameter" variability="fixed" initial="calculated" description="Depth H of the roller defect against the inner race (Eq. 22); 0 if none">
+      <Real declaredType="Length" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- 196 -->
+    <ScalarVariable name="rollerDefect.angularExtent" valueReference="58" causality="calculatedParameter" variability="fixed" initial="calculated" description="Angular extent phi_d = W_d / r_b of the roller defect (Eq. 23); 0 if none">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- 197 -->
+    <ScalarVariable name="track.standardDeviation" valueReference="66" causality="calculatedParameter" variability="fixed" initial="calculated" description="Standard deviation sqrt(sum S_v dOmega) of the generated track; 0 if none or external">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 198 -->
+    <ScalarVariable name="trackIrregularity" valueReference="46" causality="input" variability="continuous" description="Track irregularity TI at the wheel (rail height, positive up), used when track.source = external; |TI| <= 0.1 m">
+      <Real declaredType="Length" start="0"/>
+    </ScalarVariable>
+    <!-- 199 -->
+    <ScalarVariable name="wheelRailForce.input" valueReference="47" causality="input" variability="continuous" description="Wheel-rail normal force pushing the wheelset up, used when wheelRail.mode = external; 0..1e7 N">
+      <Real declaredType="Force" start="0"/>
+    </ScalarVariable>
+    <!-- 200 -->
+    <ScalarVariable name="trackIrregularityAtWheel" valueReference="127" causality="output" variability="continuous" initial="calculated" description="Track irregularity TI under the wheel (generated, external or 0)">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <!-- 201 -->
+    <ScalarVariable name="vehicleSpeed" valueReference="128" causality="output" variability="continuous" initial="calculated" description="Vehicle speed V = shaftSpeed * wheelRadius">
+      <Real declaredType="Velocity" displayUnit="km/h"/>
+    </ScalarVariable>
+    <!-- 202 -->
+    <ScalarVariable name="distance" valueReference="129" causality="output" variability="continuous" initial="calculated" description="Distance travelled since initialization, the integral of V dt (where the wheel reads the generated track)">
+      <Real declaredType="Distance"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -859,15 +976,15 @@
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="44" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="45" dependencies=""/>
+      <Unknown index="43" dependencies="27 198 199"/>
+      <Unknown index="44" dependencies="27 198 199"/>
+      <Unknown index="45" dependencies="198 199"/>
       <Unknown index="46" dependencies="29 31"/>
       <Unknown index="47" dependencies="30 32"/>
       <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies="27 28 29 30 31 32"/>
+      <Unknown index="49" dependencies="27"/>
       <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
+      <Unknown index="51" dependencies="198 199"/>
       <Unknown index="52" dependencies="27"/>
       <Unknown index="53" dependencies="27"/>
       <Unknown index="54" dependencies="27"/>
@@ -994,6 +1111,9 @@
       <Unknown index="175" dependencies=""/>
       <Unknown index="176" dependencies=""/>
       <Unknown index="177" dependencies=""/>
+      <Unknown index="200" dependencies="198"/>
+      <Unknown index="201" dependencies="27"/>
+      <Unknown index="202" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="21"/>
@@ -1147,6 +1267,17 @@
       <Unknown index="175"/>
       <Unknown index="176"/>
       <Unknown index="177"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -17,7 +17,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::interface::GUID;
-use crate::model::{Inputs, Parameters};
+use crate::model::{Inputs, ModelSnapshot, Parameters};
 
 use super::state_machine::LifecycleState;
 
@@ -35,10 +35,8 @@ pub struct FmuState {
     pub terminated: bool,
     pub parameters: Parameters,
     pub inputs: Inputs,
-    /// The model's own snapshot (`Model::snapshot`), postcard-encoded; `None` before the model
-    /// is built. Held as bytes because `src/model` does not export the snapshot's type name
-    /// (`Model::restore` infers it when decoding).
-    pub model: Option<Vec<u8>>,
+    /// The model's own snapshot (`Model::snapshot`); `None` before the model is built.
+    pub model: Option<ModelSnapshot>,
 }
 
 /// FNV-1a, 64 bit.

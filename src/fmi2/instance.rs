@@ -2,10 +2,16 @@
 //! implementation of every fmi2 function. The exports in `exports_unsafe.rs` only check
 //! pointers and call [`Instance::call`] with one of the methods here.
 //!
-//! Policy for refusals: a refused argument (illegal call sequence, unknown value reference,
-//! refused value, bad step, bad FMU state blob) returns `fmi2Error` with a log line and leaves
-//! the instance as it was, so it stays usable. Only a caught panic poisons the instance
-//! (state Error).
+//! Policy for refusals (FMI 2.0 §2.1.3, FMI.md):
+//! - an input value that is non-finite or out of range is refused with `fmi2Discard` (a status
+//!   the standard allows for fmi2SetReal in co-simulation): the old value is kept, the reason
+//!   logged, and the simulation can go on;
+//! - every other refusal returns `fmi2Error` with a log line naming the function, and the
+//!   instance enters state Error (as the standard says, "the simulation cannot be continued"):
+//!   it then accepts only get, terminate, reset, free, and fmi2SetFMUstate of a state saved
+//!   before (and freeing or (de)serializing such states). Nothing is changed by the refused
+//!   call itself, so fmi2SetFMUstate or fmi2Reset bring the instance back;
+//! - a caught panic is an Error like any other.
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -125,6 +131,10 @@ impl Instance {
             body(self)
         }));
         match result {
+            Ok(Fmi2Status::Error) => {
+                self.state = LifecycleState::Error;
+                Fmi2Status::Error
+            }
             Ok(status) => status,
             Err(payload) => {
                 self.state = LifecycleState::Error;
@@ -355,6 +365,17 @@ impl Instance {
             let new_value = value(position);
             match variables::write(info, new_value, &mut self.parameters, &mut self.inputs) {
                 Ok(()) => {}
+                Err(WriteError::Refused(error @ ModelError::InvalidInput { .. })) => {
+                    self.logger.log(
+                        Fmi2Status::Discard,
+                        &format!(
+                            "{}: refused, {} keeps its value: {error}",
+                            function.c_name(),
+                            info.name
+                        ),
+                    );
+                    return Fmi2Status::Discard;
+                }
                 Err(WriteError::Refused(error)) => {
                     return self.fail(&format!(
                         "{}: refused, {} keeps its value: {error}",
@@ -492,14 +513,6 @@ impl Instance {
 
     /// `fmi2GetFMUstate`: a plain-data copy.
     pub fn fmu_state(&self) -> Result<FmuState, Fmi2Status> {
-        let model = match &self.model {
-            Some(model) => Some(postcard::to_allocvec(&model.snapshot()).map_err(|e| {
-                self.fail(&format!(
-                    "fmi2GetFMUstate: cannot copy the model state: {e}"
-                ))
-            })?),
-            None => None,
-        };
         Ok(FmuState {
             lifecycle: self.state,
             time: self.time,
@@ -508,11 +521,12 @@ impl Instance {
             terminated: self.terminated,
             parameters: self.parameters.clone(),
             inputs: self.inputs,
-            model,
+            model: self.model.as_ref().map(Model::snapshot),
         })
     }
 
-    /// `fmi2SetFMUstate`: everything is checked before anything is changed.
+    /// `fmi2SetFMUstate`: everything is checked before anything is changed. Allowed in state
+    /// Error too: restoring a state saved before is how the standard lets a master go on.
     pub fn set_fmu_state(&mut self, state: &FmuState) -> Fmi2Status {
         if matches!(
             state.lifecycle,
@@ -521,19 +535,14 @@ impl Instance {
             return self.fail("fmi2SetFMUstate: the FMU state is of a failed instance");
         }
         let model = match &state.model {
-            Some(bytes) => {
-                let restored = postcard::from_bytes(bytes)
-                    .map_err(|e| e.to_string())
-                    .and_then(|snapshot| Model::restore(snapshot).map_err(|e| e.to_string()));
-                match restored {
-                    Ok(model) => Some(model),
-                    Err(message) => {
-                        return self.fail(&format!(
-                            "fmi2SetFMUstate: the model state cannot be restored: {message}"
-                        ));
-                    }
+            Some(snapshot) => match Model::restore(snapshot.clone()) {
+                Ok(model) => Some(model),
+                Err(message) => {
+                    return self.fail(&format!(
+                        "fmi2SetFMUstate: the model state cannot be restored: {message}"
+                    ));
                 }
-            }
+            },
             None => None,
         };
         self.state = state.lifecycle;
@@ -562,15 +571,12 @@ impl Instance {
         let state = fmu_state::deserialize(blob)
             .map_err(|message| self.fail(&format!("fmi2DeSerializeFMUstate: {message}")))?;
         // Check now that the model part restores, so a bad blob fails here, not at Set.
-        if let Some(bytes) = &state.model {
-            let restored = postcard::from_bytes(bytes)
-                .map_err(|e| e.to_string())
-                .and_then(|snapshot| Model::restore(snapshot).map_err(|e| e.to_string()));
-            if let Err(message) = restored {
-                return Err(self.fail(&format!(
-                    "fmi2DeSerializeFMUstate: the model state does not restore: {message}"
-                )));
-            }
+        if let Some(snapshot) = &state.model
+            && let Err(message) = Model::restore(snapshot.clone())
+        {
+            return Err(self.fail(&format!(
+                "fmi2DeSerializeFMUstate: the model state does not restore: {message}"
+            )));
         }
         Ok(state)
     }

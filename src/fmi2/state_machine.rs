@@ -19,7 +19,8 @@ pub enum LifecycleState {
     /// Never entered: `fmi2CancelStep` is not supported.
     StepCanceled,
     Terminated,
-    /// Poisoned by a caught panic: only get, terminate, reset and free are accepted.
+    /// After any call that returned fmi2Error (a refusal or a caught panic): only get,
+    /// terminate, reset, free and the FMU-state functions except fmi2GetFMUstate are accepted.
     Error,
     /// Only free is accepted (never entered by this FMU today).
     Fatal,
@@ -136,8 +137,8 @@ const GETTABLE: &[LifecycleState] = &[
     S::Error,
 ];
 
-/// The table: the states each function is allowed in. After Error only get, terminate, reset
-/// (and free) are accepted; after Fatal only free.
+/// The table: the states each function is allowed in. After Error only get, terminate, reset,
+/// free and the FMU-state functions except get are accepted; after Fatal only free.
 pub fn allowed_states(function: Function) -> &'static [LifecycleState] {
     use Function::*;
     match function {
@@ -148,12 +149,13 @@ pub fn allowed_states(function: Function) -> &'static [LifecycleState] {
         Reset => ANY_BUT_FATAL,
         GetReal | GetInteger | GetBoolean | GetString => GETTABLE,
         SetReal | SetInteger | SetBoolean | SetString => SETTABLE,
-        GetFmuState
-        | SetFmuState
+        GetFmuState => ANY_HEALTHY,
+        // States saved before an error can be restored, freed and (de)serialized after it.
+        SetFmuState
         | FreeFmuState
         | SerializedFmuStateSize
         | SerializeFmuState
-        | DeSerializeFmuState => ANY_HEALTHY,
+        | DeSerializeFmuState => ANY_BUT_FATAL,
         // Unsupported: refused in every state, with their own message.
         GetDirectionalDerivative
         | SetRealInputDerivatives

@@ -5,7 +5,7 @@
 //! either. [`check_settable`] holds FMI.md's rules on which variables may be set when.
 
 use crate::interface::{Causality, Value, ValueType, Variability, Variable, VariableInfo};
-use crate::model::{Derived, Inputs, ModelError, Outputs, Parameters};
+use crate::model::{Derived, Inputs, ModelError, Outputs, Parameters, TrackSource, WheelRailMode};
 
 use super::state_machine::LifecycleState;
 
@@ -92,6 +92,21 @@ pub fn read(variable: Variable, view: &View<'_>) -> Result<Value, String> {
         V::StaticWheelLoadOverride => real(p.static_wheel_load_override),
         V::FirstRollerAzimuth => real(p.first_roller_azimuth),
         V::TractionEnabled => Value::Boolean(p.traction_enabled),
+        V::OuterRaceDefectWidth => real(p.outer_race_defect_width),
+        V::OuterRaceDefectAngularPosition => real(p.outer_race_defect_position),
+        V::InnerRaceDefectWidth => real(p.inner_race_defect_width),
+        V::InnerRaceDefectAngularPosition => real(p.inner_race_defect_position),
+        V::RollerDefectWidth => real(p.roller_defect_width),
+        V::RollerDefectRoller => {
+            Value::Integer(i32::try_from(p.roller_defect_roller).unwrap_or(i32::MAX))
+        }
+        V::TrackSource => Value::Integer(p.track_source as i32),
+        // The seed is stored as the bit pattern of the FMI Integer that set it.
+        V::TrackSeed => Value::Integer(p.track_seed as u32 as i32),
+        V::TrackWavelengthMin => real(p.track_wavelength_min),
+        V::TrackWavelengthMax => real(p.track_wavelength_max),
+        V::TrackLength => real(p.track_length),
+        V::WheelRailMode => Value::Integer(p.wheel_rail_mode as i32),
 
         V::RadialClearance => real(derived()?.radial_clearance),
         V::ContactStiffness => real(derived()?.contact_stiffness),
@@ -99,6 +114,14 @@ pub fn read(variable: Variable, view: &View<'_>) -> Result<Value, String> {
         V::StaticWheelLoad => real(derived()?.static_wheel_load),
         V::PitchDiameter => real(2.0 * derived()?.pitch_radius),
         V::StableSubstep => real(derived()?.stable_substep),
+        V::OuterRaceDefectDepth => real(derived()?.outer_race_defect.depth),
+        V::OuterRaceDefectAngularExtent => real(derived()?.outer_race_defect.extent),
+        V::InnerRaceDefectDepth => real(derived()?.inner_race_defect.depth),
+        V::InnerRaceDefectAngularExtent => real(derived()?.inner_race_defect.extent),
+        V::RollerDefectDepthOuter => real(derived()?.roller_defect_outer.depth),
+        V::RollerDefectDepthInner => real(derived()?.roller_defect_inner.depth),
+        V::RollerDefectAngularExtent => real(derived()?.roller_defect_outer.extent),
+        V::TrackStandardDeviation => real(derived()?.track_standard_deviation),
 
         V::ShaftSpeed => real(i.shaft_speed),
         V::CarBodyLoad => real(i.car_body_load),
@@ -106,6 +129,8 @@ pub fn read(variable: Variable, view: &View<'_>) -> Result<Value, String> {
         V::FrameDisplacementZ => real(i.frame_displacement[1]),
         V::FrameVelocityY => real(i.frame_velocity[0]),
         V::FrameVelocityZ => real(i.frame_velocity[1]),
+        V::TrackIrregularity => real(i.track_irregularity),
+        V::WheelRailForceInput => real(i.wheel_rail_force),
 
         V::OuterRingDisplacementY => real(outputs()?.outer_ring.displacement[0]),
         V::OuterRingDisplacementZ => real(outputs()?.outer_ring.displacement[1]),
@@ -135,6 +160,9 @@ pub fn read(variable: Variable, view: &View<'_>) -> Result<Value, String> {
         V::RollerInnerLoad(k) => real(roller(&outputs()?.roller_inner_load, k)),
         V::RollerOuterLoad(k) => real(roller(&outputs()?.roller_outer_load, k)),
         V::RollerAzimuth(k) => real(roller(&outputs()?.roller_azimuth, k)),
+        V::TrackIrregularityAtWheel => real(outputs()?.track_irregularity_at_wheel),
+        V::VehicleSpeed => real(outputs()?.vehicle_speed),
+        V::Distance => real(outputs()?.distance),
     })
 }
 
@@ -180,6 +208,34 @@ fn as_count(name: &'static str, value: Value) -> Result<usize, WriteError> {
     })
 }
 
+fn as_integer(value: Value) -> Result<i32, WriteError> {
+    match value {
+        Value::Integer(n) => Ok(n),
+        _ => Err(WriteError::WrongType),
+    }
+}
+
+const TRACK_ITEMS: &str =
+    "1 (none), 2 (germanLowDisturbance), 3 (germanHighDisturbance), 4 (external)";
+const WHEEL_RAIL_ITEMS: &str = "1 (hertz), 2 (external)";
+
+/// An enumeration item by its FMI value.
+fn as_enumeration<T>(
+    name: &'static str,
+    value: Value,
+    from_index: fn(i64) -> Option<T>,
+    items: &str,
+) -> Result<T, WriteError> {
+    let n = as_integer(value)?;
+    from_index(i64::from(n)).ok_or_else(|| {
+        WriteError::Refused(ModelError::InvalidParameter {
+            name,
+            value: f64::from(n),
+            rule: format!("must be one of {items}"),
+        })
+    })
+}
+
 /// An input value, checked by the model's rule for that input.
 fn as_input(name: &'static str, value: Value) -> Result<f64, WriteError> {
     let x = as_real(value)?;
@@ -219,6 +275,23 @@ pub fn write(
         V::StaticWheelLoadOverride => p.static_wheel_load_override = as_real(value)?,
         V::FirstRollerAzimuth => p.first_roller_azimuth = as_real(value)?,
         V::TractionEnabled => p.traction_enabled = as_boolean(value)?,
+        V::OuterRaceDefectWidth => p.outer_race_defect_width = as_real(value)?,
+        V::OuterRaceDefectAngularPosition => p.outer_race_defect_position = as_real(value)?,
+        V::InnerRaceDefectWidth => p.inner_race_defect_width = as_real(value)?,
+        V::InnerRaceDefectAngularPosition => p.inner_race_defect_position = as_real(value)?,
+        V::RollerDefectWidth => p.roller_defect_width = as_real(value)?,
+        V::RollerDefectRoller => p.roller_defect_roller = as_count(name, value)?,
+        V::TrackSource => {
+            p.track_source = as_enumeration(name, value, TrackSource::from_index, TRACK_ITEMS)?
+        }
+        V::TrackSeed => p.track_seed = u64::from(as_integer(value)? as u32),
+        V::TrackWavelengthMin => p.track_wavelength_min = as_real(value)?,
+        V::TrackWavelengthMax => p.track_wavelength_max = as_real(value)?,
+        V::TrackLength => p.track_length = as_real(value)?,
+        V::WheelRailMode => {
+            p.wheel_rail_mode =
+                as_enumeration(name, value, WheelRailMode::from_index, WHEEL_RAIL_ITEMS)?
+        }
 
         V::ShaftSpeed => inputs.shaft_speed = as_input(name, value)?,
         V::CarBodyLoad => inputs.car_body_load = as_input(name, value)?,
@@ -226,6 +299,8 @@ pub fn write(
         V::FrameDisplacementZ => inputs.frame_displacement[1] = as_input(name, value)?,
         V::FrameVelocityY => inputs.frame_velocity[0] = as_input(name, value)?,
         V::FrameVelocityZ => inputs.frame_velocity[1] = as_input(name, value)?,
+        V::TrackIrregularity => inputs.track_irregularity = as_input(name, value)?,
+        V::WheelRailForceInput => inputs.wheel_rail_force = as_input(name, value)?,
 
         V::RadialClearance
         | V::ContactStiffness
@@ -260,7 +335,18 @@ pub fn write(
         | V::FrequencyRollerSpin
         | V::RollerInnerLoad(_)
         | V::RollerOuterLoad(_)
-        | V::RollerAzimuth(_) => return Err(WriteError::NotSettable),
+        | V::RollerAzimuth(_)
+        | V::OuterRaceDefectDepth
+        | V::OuterRaceDefectAngularExtent
+        | V::InnerRaceDefectDepth
+        | V::InnerRaceDefectAngularExtent
+        | V::RollerDefectDepthOuter
+        | V::RollerDefectDepthInner
+        | V::RollerDefectAngularExtent
+        | V::TrackStandardDeviation
+        | V::TrackIrregularityAtWheel
+        | V::VehicleSpeed
+        | V::Distance => return Err(WriteError::NotSettable),
     }
     Ok(())
 }

@@ -99,21 +99,22 @@ pub struct Parameters {
     pub wheel_rail_mode: WheelRailMode,
 }
 
-/// How the wheel–rail force P is obtained (FMI enumeration `WheelRailMode`).
+/// How the wheel–rail force P is obtained (FMI enumeration `WheelRailMode`; the discriminants
+/// are the FMI item values).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum WheelRailMode {
     /// Hertz contact of Eq. 13 with the track irregularity.
-    Hertz = 0,
+    Hertz = 1,
     /// The input `wheelRailForce.input`, from a vehicle–track model that computes the contact.
-    External = 1,
+    External = 2,
 }
 
 impl WheelRailMode {
     /// The enumeration item for an FMI integer value.
     pub fn from_index(value: i64) -> Option<WheelRailMode> {
         match value {
-            0 => Some(WheelRailMode::Hertz),
-            1 => Some(WheelRailMode::External),
+            1 => Some(WheelRailMode::Hertz),
+            2 => Some(WheelRailMode::External),
             _ => None,
         }
     }
