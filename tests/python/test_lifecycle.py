@@ -39,6 +39,17 @@ def test_do_step_before_initialization_is_an_error_naming_function_and_state(
         assert lines, f"no log line names fmi2DoStep: {log.records}"
         assert any("instantiated" in line.lower() for line in lines), lines
         assert not any(m.startswith("<unformatted") for m in log.messages()), log.records
+        # The refusal put the instance in state Error: a second fmi2DoStep is refused naming
+        # that state, a get is still accepted, and fmi2Reset brings the instance back.
+        with pytest.raises(FMICallException) as raised:
+            slave.fmi2DoStep(slave.component, 0.0, 1e-4, fmi2True)
+        assert raised.value.status == fmi2Error
+        assert "fmi2DoStep not allowed in state Error" in log.messages()[-1], log.records
+        speed = next(v for v in model_description.modelVariables if v.name == "shaftSpeed")
+        assert slave.getReal([speed.valueReference]) == [float(speed.start)]
+        slave.reset()
+        initialize(slave)
+        slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-4)
     finally:
         slave.freeInstance()
 
