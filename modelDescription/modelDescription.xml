@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AxleBoxBearing"
-  guid="{baa2bdce-fcec-38ac-a0ac-30a01b2f613f}"
+  guid="{0d4a2a1c-b584-94c2-d565-2f2b8aa3338c}"
   description="Gupta-type dynamic model of a high-speed-train axle-box cylindrical roller bearing (rollers, rings, housing support, Hertzian wheel-rail contact). Frame: X shaft axis, Y horizontal, Z vertical up; azimuth from +Y towards +Z; load zone at the top."
   version="0.1.0"
   generationTool="AxleBoxBearing (hand-maintained XML; build.rs generates the Rust binding)"
@@ -943,7 +943,7 @@
       <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- 198 -->
-    <ScalarVariable name="trackIrregularity" valueReference="46" causality="input" variability="continuous" description="Track irregularity TI at the wheel (rail height, positive up), used when track.source = external; |TI| <= 0.1 m">
+    <ScalarVariable name="trackIrregularity" valueReference="46" causality="input" variability="continuous" description="Track irregularity TI at the wheel (rail height, positive up), used when track.source = external; |TI| &lt;= 0.1 m">
       <Real declaredType="Length" start="0"/>
     </ScalarVariable>
     <!-- 199 -->

@@ -8,9 +8,11 @@
 //!   logged, and the simulation can go on;
 //! - every other refusal returns `fmi2Error` with a log line naming the function, and the
 //!   instance enters state Error (as the standard says, "the simulation cannot be continued"):
-//!   it then accepts only get, terminate, reset, free, and fmi2SetFMUstate of a state saved
-//!   before (and freeing or (de)serializing such states). Nothing is changed by the refused
-//!   call itself, so fmi2SetFMUstate or fmi2Reset bring the instance back;
+//!   it then accepts only fmi2Get{Real,Integer,Boolean,String}, fmi2Terminate, fmi2Reset,
+//!   fmi2FreeInstance, fmi2SetDebugLogging, and fmi2SetFMUstate of a state saved before (and
+//!   freeing or (de)serializing such states); the table is `state_machine::allowed_states`.
+//!   Nothing is changed by the refused call itself (fmi2Set* is all or nothing), so
+//!   fmi2SetFMUstate or fmi2Reset bring the instance back;
 //! - a caught panic is an Error like any other.
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -139,7 +141,8 @@ impl Instance {
             Err(payload) => {
                 self.state = LifecycleState::Error;
                 let message = format!(
-                    "{}: internal error (panic: {}); the instance is unusable until fmi2Reset",
+                    "{}: internal error (panic: {}); the instance is unusable until fmi2Reset or \
+                     fmi2SetFMUstate",
                     function.c_name(),
                     panic_message(payload.as_ref())
                 );
@@ -342,8 +345,9 @@ impl Instance {
         Ok(())
     }
 
-    /// `fmi2Set*`: `value(i)` is the value for `value_references[i]`. Values are applied one
-    /// by one; a refused one keeps its old value and ends the call with `fmi2Error`.
+    /// `fmi2Set*`: `value(i)` is the value for `value_references[i]`. All or nothing: the
+    /// values are written into copies of the parameters and inputs, and only if every one is
+    /// accepted are the copies kept (a refused call changes nothing).
     pub fn set(
         &mut self,
         function: Function,
@@ -351,6 +355,8 @@ impl Instance {
         value_references: &[u32],
         value: impl Fn(usize) -> Value,
     ) -> Fmi2Status {
+        let mut parameters = self.parameters.clone();
+        let mut inputs = self.inputs;
         for (position, &value_reference) in value_references.iter().enumerate() {
             let info = match self.lookup(function, value_reference) {
                 Ok(info) => info,
@@ -362,14 +368,14 @@ impl Instance {
             if let Err(message) = variables::check_settable(info, self.state) {
                 return self.fail(&format!("{}: {message}", function.c_name()));
             }
-            let new_value = value(position);
-            match variables::write(info, new_value, &mut self.parameters, &mut self.inputs) {
+            match variables::write(info, value(position), &mut parameters, &mut inputs) {
                 Ok(()) => {}
                 Err(WriteError::Refused(error @ ModelError::InvalidInput { .. })) => {
                     self.logger.log(
                         Fmi2Status::Discard,
                         &format!(
-                            "{}: refused, {} keeps its value: {error}",
+                            "{}: refused, no value of this call is set ({} keeps its value): \
+                             {error}",
                             function.c_name(),
                             info.name
                         ),
@@ -391,20 +397,23 @@ impl Instance {
                     ));
                 }
             }
-            self.outputs = None;
-            match self.state {
-                LifecycleState::StepComplete => {
-                    // Only inputs get here (fixed parameters are refused above).
-                    let inputs = self.inputs;
-                    if let Some(model) = self.model.as_mut()
-                        && let Err(error) = model.set_inputs(inputs)
-                    {
-                        return self.fail(&format!("{}: {error}", function.c_name()));
-                    }
-                }
-                _ => self.model = None,
-            }
         }
+        if value_references.is_empty() {
+            return Fmi2Status::Ok;
+        }
+        if self.state == LifecycleState::StepComplete {
+            // Only inputs get here (fixed parameters are refused above), and each was checked.
+            if let Some(model) = self.model.as_mut()
+                && let Err(error) = model.set_inputs(inputs)
+            {
+                return self.fail(&format!("{}: {error}", function.c_name()));
+            }
+        } else {
+            self.model = None;
+        }
+        self.parameters = parameters;
+        self.inputs = inputs;
+        self.outputs = None;
         Fmi2Status::Ok
     }
 
@@ -435,9 +444,23 @@ impl Instance {
             return self.fail("fmi2DoStep: no model (internal error)");
         };
         self.outputs = None;
+        let losses_before = model.contact_loss_count();
         match model.advance(step) {
             Ok(()) => {
                 self.time = end;
+                if losses_before == 0 && model.contact_loss_count() > 0 {
+                    // Once per run (MODEL.md §5: reported, never hidden); the output
+                    // wheelRailContactLost says it at every step where it happens.
+                    self.logger.log(
+                        Fmi2Status::Warning,
+                        &format!(
+                            "fmi2DoStep: the wheel lost contact with the rail in the step \
+                             {communication_point} s .. {end} s (wheel-rail force 0); \
+                             wheelRailContactLost reports every further loss"
+                        ),
+                    );
+                    return Fmi2Status::Warning;
+                }
                 Fmi2Status::Ok
             }
             Err(error @ ModelError::Diverged { .. }) => {

@@ -1,0 +1,151 @@
+"""Fault signatures of local defects in the outer-ring acceleration (MODEL.md §6, §11).
+
+Runs the packaged FMU through fmpy: 1.1 s at 1 µs substeps, output every 10 µs (fs = 100 kHz),
+the first 0.1 s discarded; squared-envelope spectrum in the band chosen by the rule of
+``examples/bearing_runs.py`` (the band where the expected line is most prominent); a line must
+lie within 1 % of its characteristic frequency and stand at least 5 times above the median of
+±20 % around it. Defects sit in the load zone: outer race at its centre (π/2), inner race and
+roller wherever the shaft takes them. The same checks run for Table 1 at 1590 rpm and for a
+second, smaller bearing at 2100 rpm.
+
+The runs (9 FMU simulations) are shared between tests and made two at a time.
+"""
+
+from __future__ import annotations
+
+import math
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import pytest
+
+from bearing_runs import fault_line, line_in_band, simulate, steady_part
+
+STOP = 1.1
+DISCARD = 0.1
+SIGNAL = "outerRing.acceleration.z"
+OUTPUTS = (SIGNAL, "frequency.shaft", "frequency.cage", "frequency.outerRacePass",
+           "frequency.innerRacePass", "frequency.rollerSpin")
+MIN_PROMINENCE = 5.0
+# Modulation lines (shaft harmonics, sidebands) and the inner line of a compound fault are
+# weaker; noise lines have a prominence of 1-2.
+MODULATION_PROMINENCE = 3.0
+WEAK_PROMINENCE = 2.5
+
+TABLE1 = {}
+SECOND = {
+    "rollerCount": 14, "rollerDiameter": 0.020, "rollerLength": 0.036,
+    "innerRacewayDiameter": 0.120, "outerRacewayDiameter": 0.160, "rollerMass": 0.09,
+    "innerRingMass": 600.0, "outerRingMass": 25.0, "wheelRadius": 0.46,
+    "shaftSpeed": 2100 * math.pi / 30, "carBodyLoad": 12000.0,
+}
+WIDTH = {"table1": 3.132e-3, "second": 2.4e-3}
+BEARINGS = {"table1": TABLE1, "second": SECOND}
+
+
+def defect(kind: str, bearing: str) -> dict:
+    w = WIDTH[bearing]
+    return {
+        "healthy": {},
+        "outer": {"outerRaceDefect.width": w, "outerRaceDefect.angularPosition": math.pi / 2},
+        "inner": {"innerRaceDefect.width": w},
+        "roller": {"rollerDefect.width": w, "rollerDefect.roller": 1},
+        "compound": {"outerRaceDefect.width": w, "outerRaceDefect.angularPosition": math.pi / 2,
+                     "innerRaceDefect.width": w, "innerRaceDefect.angularPosition": 0.3},
+    }[kind]
+
+
+CASES = [("table1", k) for k in ("healthy", "outer", "inner", "roller", "compound")] + [
+    ("second", k) for k in ("healthy", "outer", "inner", "roller")]
+
+
+def _run(case):
+    from conftest import FMU_PATH
+
+    bearing, kind = case
+    start = {**BEARINGS[bearing], **defect(kind, bearing)}
+    result = simulate(FMU_PATH, start, STOP, 1e-5, OUTPUTS)
+    signal, fs = steady_part(result, SIGNAL, DISCARD)
+    freqs = {name: float(result[name][-1]) for name in OUTPUTS[1:]}
+    return case, signal, fs, freqs
+
+
+@pytest.fixture(scope="module")
+def runs(fmu_path):
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        return {case: (signal, fs, freqs) for case, signal, fs, freqs in pool.map(_run, CASES)}
+
+
+def _check_line(runs, bearing, kind, frequency_name, multiple=1.0):
+    signal, fs, freqs = runs[(bearing, kind)]
+    expected = multiple * freqs[frequency_name]
+    line = fault_line(signal, fs, expected)
+    healthy_signal, _, _ = runs[(bearing, "healthy")]
+    healthy = line_in_band(healthy_signal, fs, expected, line.band)
+    print(f"{bearing} {kind}: line {line.frequency:.3f} Hz vs {expected:.3f} Hz "
+          f"({100 * line.relative_error:.3f} %), prominence {line.prominence:.1f} in band "
+          f"{line.band}; healthy amplitude there {healthy.amplitude:.3e} vs {line.amplitude:.3e}")
+    assert line.relative_error < 0.01, (bearing, kind, line.frequency, expected)
+    assert line.prominence >= MIN_PROMINENCE, (bearing, kind, line.prominence)
+    # Far above the healthy bearing's level at the same frequency and band.
+    assert line.amplitude > 100 * healthy.amplitude, (bearing, kind)
+    return line
+
+
+@pytest.mark.parametrize("bearing", ["table1", "second"])
+def test_outer_race_defect_shows_the_outer_race_pass_frequency(runs, bearing):
+    _check_line(runs, bearing, "outer", "frequency.outerRacePass")
+
+
+@pytest.mark.parametrize("bearing", ["table1", "second"])
+def test_inner_race_defect_shows_f_i_with_shaft_modulation(runs, bearing):
+    line = _check_line(runs, bearing, "inner", "frequency.innerRacePass")
+    signal, fs, freqs = runs[(bearing, "inner")]
+    f_i, f_w = freqs["frequency.innerRacePass"], freqs["frequency.shaft"]
+    # Shaft-rate modulation (paper Fig. 11): the defect enters the load zone once per turn,
+    # so f_ω harmonics, and the sidebands f_i ± f_ω, stand out in the same band.
+    bin_width = fs / len(signal)
+    prominences = {}
+    for label, expected in (("f_w", f_w), ("2f_w", 2 * f_w), ("f_i-f_w", f_i - f_w),
+                            ("f_i+f_w", f_i + f_w)):
+        side = line_in_band(signal, fs, expected, line.band, rel_window=0.01)
+        print(f"  {label} {expected:.2f} Hz: {side.frequency:.2f} Hz, "
+              f"prominence {side.prominence:.1f}")
+        assert abs(side.frequency - expected) < max(0.01 * expected, 0.5 * bin_width), label
+        prominences[label] = side.prominence
+    assert prominences["f_i-f_w"] >= MODULATION_PROMINENCE
+    assert prominences["f_i+f_w"] >= MODULATION_PROMINENCE
+    # The harmonics: both visible, the stronger one clearly.
+    assert min(prominences["f_w"], prominences["2f_w"]) >= WEAK_PROMINENCE
+    assert max(prominences["f_w"], prominences["2f_w"]) >= MIN_PROMINENCE
+
+
+@pytest.mark.parametrize("bearing", ["table1", "second"])
+def test_roller_defect_shows_twice_the_roller_spin_frequency(runs, bearing):
+    _check_line(runs, bearing, "roller", "frequency.rollerSpin", multiple=2.0)
+
+
+def test_compound_defect_shows_both_race_frequencies(runs):
+    """Outer + inner race defect of the same width: the outer-race line dominates (its impacts
+    come at every roller pass under full load); the inner-race line is weaker but present: it
+    stands above its neighbourhood and well above what the outer defect alone gives there."""
+    _check_line(runs, "table1", "compound", "frequency.outerRacePass")
+    signal, fs, freqs = runs[("table1", "compound")]
+    f_i = freqs["frequency.innerRacePass"]
+    line = fault_line(signal, fs, f_i)
+    outer_only, _, _ = runs[("table1", "outer")]
+    without = line_in_band(outer_only, fs, f_i, line.band)
+    print(f"compound inner line {line.frequency:.3f} Hz, prominence {line.prominence:.1f}, "
+          f"{line.amplitude / without.amplitude:.1f}x the outer-only level in {line.band}")
+    assert line.relative_error < 0.01
+    assert line.prominence >= WEAK_PROMINENCE
+    assert line.amplitude > 3 * without.amplitude
+
+
+def test_healthy_bearing_has_no_defect_lines(runs):
+    """The healthy bearing's vibration is tiny (≈ 0.3 m/s² RMS) next to a defect's."""
+    healthy, _, _ = runs[("table1", "healthy")]
+    outer, _, _ = runs[("table1", "outer")]
+    ratio = np.sqrt(np.mean(outer**2)) / np.sqrt(np.mean(healthy**2))
+    print(f"RMS outer defect / healthy = {ratio:.0f}")
+    assert ratio > 100
