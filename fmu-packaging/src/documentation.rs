@@ -9,17 +9,57 @@ use quick_xml::escape::escape;
 use crate::model_description::ModelDescription;
 
 /// Frames and conventions of the model. Hand-written: the XML cannot say this.
-const CONVENTIONS: &str = r#"<h2>Frames and conventions</h2>
+const CONVENTIONS: &str = r#"<h2>The model</h2>
+<p>A Gupta-type dynamic model of the cylindrical roller bearing of a high-speed-train axle box
+after the paper <i>Vibration Analysis of Axle Box Bearing Considering the Coupling Effects of
+Local Defects and Track Irregularities</i> (equation numbers below are the paper's):</p>
+<ul>
+  <li>Bodies: outer ring + housing (y, z) on a support spring&ndash;damper (Eq. 26); inner ring +
+      half wheelset (y, z), rotation prescribed by the input <code>shaftSpeed</code> (Eq. 27);
+      <code>rollerCount</code> free rollers, each with radial position, orbital angle and spin
+      (Eqs. 28&ndash;29). No cage: neighbouring rollers touch through a Hertz line contact.</li>
+  <li>Roller&ndash;race contacts: Hertz line contact Q = K<sub>c</sub>&delta;<sup>10/9</sup>
+      (Eq. 2, K<sub>c</sub> from Palmgren's law scaled by E/(1&minus;&nu;&sup2;), overridable),
+      damping clamped so a contact never pulls (Eq. 4), traction
+      k(v) = (&minus;0.04 + 0.05v)e<sup>&minus;0.86v</sup> + 0.04 on the slip (Eqs. 3, 5, 6).
+      The radial clearance d<sub>ro</sub> &minus; d<sub>ri</sub> &minus; 2d<sub>b</sub> follows
+      from the diameters (0 for the paper's Table 1; negative is a preload).</li>
+  <li>Wheel&ndash;rail force P = [P0<sup>2/3</sup> + (TI &minus; z<sub>r</sub>)/G]<sup>3/2</sup>
+      (Eq. 13), G from the wheel radius (Zhai), P0 by static consistency; P = 0 when the contact
+      is lost, flagged by <code>wheelRailContactLost</code> and a warning. Or the input
+      <code>wheelRailForce.input</code> (<code>wheelRail.mode</code> = external).</li>
+  <li>Local defects on the outer race, the inner race and one roller (Eqs. 14&ndash;24): a
+      deflection reduction H&middot;sin(&pi;&phi;/&phi;<sub>d</sub>) inside the defect zone;
+      any combination at once.</li>
+  <li>Track irregularity TI: none, generated in space from the German high-speed spectrum (low or
+      high disturbance, Eq. 25, seeded, periodic beyond <code>track.length</code>) and read at
+      the distance travelled, or the input <code>trackIrregularity</code>.</li>
+  <li>Start: the quasi-static equilibrium (ring offsets, roller radial positions and loads) with
+      the rollers at their kinematic speeds, so a run starts without a start-up transient.
+      Integration: classical RK4 with the fixed substep <code>substepSize</code> (1 &micro;s);
+      each communication step is a whole number of substeps, the last one possibly shorter.</li>
+</ul>
+<h2>Frames and conventions</h2>
 <ul>
   <li>Axes: <b>X</b> is the shaft (axle) axis, <b>Y</b> is horizontal, <b>Z</b> is vertical and
-      points up; gravity acts along &minus;Z.</li>
+      points up; gravity acts along &minus;Z. <code>shaftSpeed</code> &gt; 0 turns +Y towards
+      +Z.</li>
   <li>Azimuth &theta; is measured in the Y&ndash;Z plane from +Y towards +Z, so the load zone of an
-      axle box (load from the car body pressing down on the outer ring) is at the top,
-      &theta; &asymp; &pi;/2.</li>
+      axle box (the wheel pushes the inner ring up, the car body presses the housing down) is at
+      the top, &theta; &asymp; &pi;/2. Roller j starts at
+      <code>firstRollerAzimuth</code> + 2&pi;(j&minus;1)/<code>rollerCount</code>. A race defect
+      zone starts at its <code>angularPosition</code> and extends towards +&theta; (the paper's
+      &phi;0 = 5.5 rad is 2&pi; &minus; 5.5 = 0.783 rad in this convention).</li>
+  <li>Ring displacements are measured from the concentric (geometric) position; velocities and
+      accelerations are those of the ring centres; accelerations come from the equations of motion
+      at the communication point, not from differences.</li>
+  <li>Forces: <code>wheelRailForce</code> pushes the wheelset up; <code>supportForce</code> is
+      the force of the support spring&ndash;damper on the housing (the frame, i.e. the bogie,
+      receives the opposite); roller loads are normal contact forces (&ge; 0);
+      <code>frictionTorque</code> is the torque about +X the shaft drive supplies against the
+      roller traction.</li>
   <li>The outer ring and the housing form one rigid body carried by a support spring&ndash;damper
       attached to a frame whose motion is an input of the FMU.</li>
-  <li>The inner ring and the half wheelset form one rigid body whose rotation about X is
-      prescribed.</li>
   <li>Units: SI (m, s, N, rad) inside the FMU and on the FMI interface; the display units listed
       below (mm, rpm, km/h, kN, &hellip;) are declared in the XML for tools to show.</li>
 </ul>
