@@ -90,7 +90,7 @@ def main() -> int:
 
     cage_rpm = float(np.mean(result["cageSpeed"][len(t) // 2 :])) * 60 / (2 * math.pi)
     print(f"simulated   {t[-1] - t[0]:.4g} s in {len(t) - 1} steps of {step:g} s")
-    print(f"wall time   {wall:.3g} s ({(t[-1] - t[0]) / wall:.3g}× real time)")
+    print(f"wall time   {wall:.3g} s (real-time factor {wall / (t[-1] - t[0]):.3g}: wall seconds per simulated second)")
     print(f"RMS {ACCELERATION} = {rms(acceleration):.4g} m/s² "
           f"(about the mean: {rms(acceleration - acceleration.mean()):.4g} m/s²)")
     print(f"cage speed  {cage_rpm:.6g} rpm (mean over the second half) "
