@@ -285,3 +285,26 @@ fn energy_is_bounded_without_traction_and_damping() {
         assert!(fall < 1e-4 * scale, "{name}: fall {fall}");
     }
 }
+
+/// A state that blows up during a step is caught: the step is undone (state, counters and all)
+/// and reported as `Diverged`, never returned as data. Forced by an extreme but accepted input:
+/// the frame under the rigid Table 1 support jumps by 50 mm.
+#[test]
+fn diverging_step_is_undone_and_reported() {
+    let mut model = Model::new(Parameters::default(), Inputs::default()).unwrap();
+    model.advance(1e-4).unwrap();
+    let before = model.state().to_vec();
+    let evaluations = model.rhs_evaluations();
+    let mut inputs = *model.inputs();
+    inputs.frame_displacement[1] = 0.05;
+    model.set_inputs(inputs).unwrap();
+    match model.advance(1e-3) {
+        Err(axle_box_bearing::model::ModelError::Diverged { cause, .. }) => {
+            println!("diverged: {cause}");
+        }
+        other => panic!("expected a divergence, got {other:?}"),
+    }
+    assert_eq!(model.state(), &before[..]);
+    assert_eq!(model.rhs_evaluations(), evaluations);
+    assert!(model.outputs().outer_ring.displacement[1].is_finite());
+}
