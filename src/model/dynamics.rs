@@ -302,6 +302,52 @@ fn outer_defect_reduction(c: &Constants, y: &[f64], j: usize) -> (f64, f64) {
     total
 }
 
+/// sin θ_j and cos θ_j of the state at the start of an RK4 step, so that the four stages need
+/// no trigonometric call: a stage angle differs from it by |Δ| = O(h θ̇) ≈ 1e-4 rad, and
+/// sin(θ + Δ) = sin θ cos Δ + cos θ sin Δ with cos Δ, sin Δ from their Taylor series to Δ⁴, Δ⁵
+/// (remainders Δ⁶/720, Δ⁷/5040 < 2e-21 for |Δ| ≤ 1e-3, far below one ulp); beyond 1e-3 rad the
+/// direct `sin_cos` is used. The physics is unchanged; results agree to round-off.
+#[derive(Debug, Clone)]
+pub(super) struct AzimuthCache {
+    theta: [f64; MAX_ROLLERS],
+    sin: [f64; MAX_ROLLERS],
+    cos: [f64; MAX_ROLLERS],
+}
+
+impl AzimuthCache {
+    pub fn new() -> Self {
+        AzimuthCache {
+            theta: [0.0; MAX_ROLLERS],
+            sin: [0.0; MAX_ROLLERS],
+            cos: [1.0; MAX_ROLLERS],
+        }
+    }
+
+    /// Caches sin and cos of the orbital angles `theta`.
+    pub fn refresh(&mut self, theta: &[f64]) {
+        for (j, &t) in theta.iter().enumerate() {
+            let (s, c) = t.sin_cos();
+            self.theta[j] = t;
+            self.sin[j] = s;
+            self.cos[j] = c;
+        }
+    }
+
+    /// (sin θ, cos θ) of roller `j` at angle `theta`.
+    #[inline]
+    pub fn sin_cos(&self, j: usize, theta: f64) -> (f64, f64) {
+        let d = theta - self.theta[j];
+        if d.abs() > 1e-3 {
+            return theta.sin_cos();
+        }
+        let d2 = d * d;
+        let sin_d = d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
+        let cos_d = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0));
+        let (s, c) = (self.sin[j], self.cos[j]);
+        (s * cos_d + c * sin_d, c * cos_d - s * sin_d)
+    }
+}
+
 /// Quantities recorded by a right-hand-side evaluation for the outputs.
 #[derive(Debug, Clone)]
 pub(super) struct Probe {
@@ -352,6 +398,7 @@ pub(super) fn derivatives(
     reference_z: f64,
     y: &[f64],
     dy: &mut [f64],
+    azimuths: Option<&AzimuthCache>,
     mut probe: Option<&mut Probe>,
 ) {
     let layout = c.layout;
@@ -380,7 +427,11 @@ pub(super) fn derivatives(
     for j in 0..n {
         let r = y[layout.radius(j)];
         let rdot = y[layout.radial_rate(j)];
-        let (s, co) = y[layout.azimuth(j)].sin_cos();
+        let theta = y[layout.azimuth(j)];
+        let (s, co) = match azimuths {
+            Some(cache) => cache.sin_cos(j, theta),
+            None => theta.sin_cos(),
+        };
         let thdot = y[layout.orbital_rate(j)];
         sin_t[j] = s;
         cos_t[j] = co;
@@ -557,6 +608,7 @@ pub struct Model {
     contact_loss_count: u64,
     contact_lost_in_last_step: bool,
     work: Rk4Workspace,
+    azimuths: AzimuthCache,
     backup: Vec<f64>,
 }
 
@@ -580,6 +632,7 @@ impl Model {
             contact_loss_count: 0,
             contact_lost_in_last_step: false,
             work: Rk4Workspace::new(len),
+            azimuths: AzimuthCache::new(),
             backup: vec![0.0; len],
         };
         model.settle()?;
@@ -683,10 +736,13 @@ impl Model {
             reference_z,
             state,
             work,
+            azimuths,
             ..
         } = self;
+        let n = constants.layout.n;
+        azimuths.refresh(&state[constants.layout.azimuth(0)..constants.layout.azimuth(0) + n]);
         rk4_step(state, h, work, |y, dy| {
-            derivatives(constants, inputs, *reference_z, y, dy, None)
+            derivatives(constants, inputs, *reference_z, y, dy, Some(azimuths), None)
         });
         self.rhs_evaluations += 4;
         let (_, bracket) = self
@@ -743,6 +799,7 @@ impl Model {
             self.reference_z,
             &self.state,
             &mut dy[..c.layout.len()],
+            None,
             Some(&mut probe),
         );
         let y = &self.state;
@@ -884,6 +941,7 @@ impl Model {
             contact_loss_count: snapshot.contact_loss_count,
             contact_lost_in_last_step: snapshot.contact_lost_in_last_step,
             work: Rk4Workspace::new(len),
+            azimuths: AzimuthCache::new(),
             backup: vec![0.0; len],
         })
     }
