@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AxleBoxBearing"
-  guid="{0d4a2a1c-b584-94c2-d565-2f2b8aa3338c}"
+  guid="{9b70c335-166b-7728-dd50-9abf226bfecb}"
   description="Gupta-type dynamic model of a high-speed-train axle-box cylindrical roller bearing (rollers, rings, housing support, Hertzian wheel-rail contact). Frame: X shaft axis, Y horizontal, Z vertical up; azimuth from +Y towards +Z; load zone at the top."
   version="0.1.0"
   generationTool="AxleBoxBearing (hand-maintained XML; build.rs generates the Rust binding)"
@@ -259,35 +259,35 @@
       <Real declaredType="Time"/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="shaftSpeed" valueReference="40" causality="input" variability="continuous" description="Shaft (inner ring) angular speed about +X (positive turns +Y towards +Z)">
-      <Real declaredType="AngularVelocity" start="166.504410640259"/>
+    <ScalarVariable name="shaftSpeed" valueReference="40" causality="input" variability="continuous" description="Shaft (inner ring) angular speed about +X (positive turns +Y towards +Z); |shaftSpeed| &lt;= 1500 rad/s, else refused (fmi2Discard)">
+      <Real min="-1500" max="1500" declaredType="AngularVelocity" start="166.504410640259"/>
     </ScalarVariable>
     <!-- 28 -->
-    <ScalarVariable name="carBodyLoad" valueReference="41" causality="input" variability="continuous" description="Car-body load W pressing the housing down (along -Z), &gt;= 0">
-      <Real declaredType="Force" start="21250"/>
+    <ScalarVariable name="carBodyLoad" valueReference="41" causality="input" variability="continuous" description="Car-body load W pressing the housing down (along -Z); 0..1e6 N, else refused (fmi2Discard)">
+      <Real min="0" max="1e+06" declaredType="Force" start="21250"/>
     </ScalarVariable>
     <!-- 29 -->
     <ScalarVariable name="frameDisplacement.y" valueReference="42" causality="input" variability="continuous" description="Bogie-frame displacement at the support along Y (frame: X shaft axis, Y horizontal, Z vertical up)">
-      <Real declaredType="Length" start="0"/>
+      <Real min="-0.1" max="0.1" declaredType="Length" start="0"/>
     </ScalarVariable>
     <!-- 30 -->
     <ScalarVariable name="frameDisplacement.z" valueReference="43" causality="input" variability="continuous" description="Bogie-frame displacement at the support along Z, positive up (frame: X shaft axis, Y horizontal, Z vertical up)">
-      <Real declaredType="Length" start="0"/>
+      <Real min="-0.1" max="0.1" declaredType="Length" start="0"/>
     </ScalarVariable>
     <!-- 31 -->
     <ScalarVariable name="frameVelocity.y" valueReference="44" causality="input" variability="continuous" description="Bogie-frame velocity at the support along Y (frame: X shaft axis, Y horizontal, Z vertical up)">
-      <Real declaredType="Velocity" start="0"/>
+      <Real min="-10" max="10" declaredType="Velocity" start="0"/>
     </ScalarVariable>
     <!-- 32 -->
     <ScalarVariable name="frameVelocity.z" valueReference="45" causality="input" variability="continuous" description="Bogie-frame velocity at the support along Z, positive up (frame: X shaft axis, Y horizontal, Z vertical up)">
-      <Real declaredType="Velocity" start="0"/>
+      <Real min="-10" max="10" declaredType="Velocity" start="0"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="outerRing.displacement.y" valueReference="100" causality="output" variability="continuous" initial="calculated" description="Displacement of the outer ring (housing) centre along Y (horizontal) from the static equilibrium position">
+    <ScalarVariable name="outerRing.displacement.y" valueReference="100" causality="output" variability="continuous" initial="calculated" description="Displacement of the outer ring (housing) centre along Y (horizontal) from the concentric (geometric) position">
       <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="outerRing.displacement.z" valueReference="101" causality="output" variability="continuous" initial="calculated" description="Displacement of the outer ring (housing) centre along Z (vertical, positive up) from the static equilibrium position">
+    <ScalarVariable name="outerRing.displacement.z" valueReference="101" causality="output" variability="continuous" initial="calculated" description="Displacement of the outer ring (housing) centre along Z (vertical, positive up) from the concentric (geometric) position; at rest the rings sit apart by the contact deflections">
       <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- 35 -->
@@ -307,11 +307,11 @@
       <Real declaredType="Acceleration"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="innerRing.displacement.y" valueReference="110" causality="output" variability="continuous" initial="calculated" description="Displacement of the inner ring (wheelset) centre along Y (horizontal) from the static equilibrium position">
+    <ScalarVariable name="innerRing.displacement.y" valueReference="110" causality="output" variability="continuous" initial="calculated" description="Displacement of the inner ring (wheelset) centre along Y (horizontal) from the concentric (geometric) position">
       <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="innerRing.displacement.z" valueReference="111" causality="output" variability="continuous" initial="calculated" description="Displacement of the inner ring (wheelset) centre along Z (vertical, positive up) from the static equilibrium position">
+    <ScalarVariable name="innerRing.displacement.z" valueReference="111" causality="output" variability="continuous" initial="calculated" description="Displacement of the inner ring (wheelset) centre along Z (vertical, positive up) from the concentric (geometric) position; at rest the rings sit apart by the contact deflections">
       <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- 41 -->
@@ -351,7 +351,7 @@
       <Real declaredType="Torque"/>
     </ScalarVariable>
     <!-- 50 -->
-    <ScalarVariable name="minimumRollerGap" valueReference="125" causality="output" variability="continuous" initial="calculated" description="Smallest roller-race gap over all rollers; negative = deepest contact deflection">
+    <ScalarVariable name="minimumRollerGap" valueReference="125" causality="output" variability="continuous" initial="calculated" description="Smallest surface gap between neighbouring rollers (no cage: they may touch; negative = compressed roller-roller contact)">
       <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- 51 -->
@@ -944,11 +944,11 @@
     </ScalarVariable>
     <!-- 198 -->
     <ScalarVariable name="trackIrregularity" valueReference="46" causality="input" variability="continuous" description="Track irregularity TI at the wheel (rail height, positive up), used when track.source = external; |TI| &lt;= 0.1 m">
-      <Real declaredType="Length" start="0"/>
+      <Real min="-0.1" max="0.1" declaredType="Length" start="0"/>
     </ScalarVariable>
     <!-- 199 -->
     <ScalarVariable name="wheelRailForce.input" valueReference="47" causality="input" variability="continuous" description="Wheel-rail normal force pushing the wheelset up, used when wheelRail.mode = external; 0..1e7 N">
-      <Real declaredType="Force" start="0"/>
+      <Real min="0" max="1e+07" declaredType="Force" start="0"/>
     </ScalarVariable>
     <!-- 200 -->
     <ScalarVariable name="trackIrregularityAtWheel" valueReference="127" causality="output" variability="continuous" initial="calculated" description="Track irregularity TI under the wheel (generated, external or 0)">
