@@ -251,3 +251,22 @@ fn irregularity_raises_the_vibration() {
     assert!(rough > smooth);
     let _ = PI;
 }
+
+/// On a generated track the run starts as if the vehicle had been running on it: the bearing
+/// rises with the rail at dTI/dt = V dz/dx, so P = P0 and dP/dt = 0 at t = 0, and the undamped
+/// wheel–rail contact is not hit by a start-up impact. (Found by the speed sweep: started at
+/// rest on a sloping rail, every track run lost the wheel–rail contact within 1–64 ms.)
+#[test]
+fn generated_track_start_has_no_impact() {
+    let parameters = track_parameters();
+    let model = Model::new(parameters.clone(), Inputs::default()).unwrap();
+    let profile = parameters.track_profile(model.derived()).unwrap();
+    let speed = Inputs::default().shaft_speed * parameters.wheel_radius;
+    let rise = speed * profile.slope(0.0);
+    let out = model.outputs();
+    assert!(rise.abs() > 1e-3, "the test needs a sloping start: {rise}");
+    assert!((out.inner_ring.velocity[1] - rise).abs() < 1e-12);
+    assert!((out.outer_ring.velocity[1] - rise).abs() < 1e-12);
+    assert!((out.wheel_rail_force / model.derived().static_wheel_load - 1.0).abs() < 1e-12);
+    assert_eq!(out.track_irregularity_at_wheel, profile.at(0.0));
+}

@@ -232,6 +232,15 @@ impl Constants {
         }
     }
 
+    /// Rate dTI/dt = V dz/dx of a generated track under the wheel [m/s]; 0 otherwise (an
+    /// external profile's rate is not known).
+    pub fn track_rate(&self, inputs: &Inputs, distance: f64) -> f64 {
+        match (self.track_source, &self.track) {
+            (TrackSource::External, _) | (_, None) => 0.0,
+            (_, Some(profile)) => inputs.shaft_speed * self.wheel_radius * profile.slope(distance),
+        }
+    }
+
     /// Wheel–rail force P [N] and the Eq. 13 bracket (in external mode, the input force and
     /// that force^(2/3), so that "bracket ≤ 0" means contact lost in both modes).
     #[inline]

@@ -20,7 +20,8 @@ use nalgebra::{Matrix4, Vector4};
 use super::contact::hertz_load;
 use super::defects::{inner_race_angle, outer_race_angle, roller_angles};
 use super::dynamics::{
-    Constants, INNER_Y, INNER_Z, Model, OUTER_Y, OUTER_Z, RING_STATES, wheel_rail_force,
+    Constants, INNER_VZ, INNER_Y, INNER_Z, Model, OUTER_VZ, OUTER_Y, OUTER_Z, RING_STATES,
+    wheel_rail_force,
 };
 use super::error::ModelError;
 use super::parameters::{GRAVITY, Inputs, MAX_ROLLERS, WheelRailMode};
@@ -287,6 +288,20 @@ impl Model {
             y[l.spin_rate(j)] = spin_rate;
         }
         debug_assert_eq!(RING_STATES + 6 * n, y.len());
+        // On a generated track the vehicle has been running on it before t = 0: the whole
+        // bearing (rings and rollers) rises with the rail, at dTI/dt = V dz/dx, so the wheel
+        // meets the rail without an impact. (Starting at rest on a sloping rail would hit the
+        // undamped wheel-rail contact and ring for a fraction of a second.)
+        if c.wheel_rail_mode == WheelRailMode::Hertz {
+            let rise = c.track_rate(&inputs, 0.0);
+            y[OUTER_VZ] = rise;
+            y[INNER_VZ] = rise;
+            for j in 0..n {
+                let (s, co) = y[l.azimuth(j)].sin_cos();
+                y[l.radial_rate(j)] = rise * s;
+                y[l.orbital_rate(j)] += rise * co / y[l.radius(j)];
+            }
+        }
         // z_r − z_ref = TI(0) makes the Eq. 13 bracket P0^(2/3): P = P0 at the start.
         let irregularity = c.track_irregularity(&inputs, 0.0);
         self.reference_z = x[3] - irregularity;

@@ -165,6 +165,20 @@ impl TrackProfile {
             + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * t2
             + (3.0 * (p1 - p2) + p3 - p0) * t3)
     }
+
+    /// dz/dx at distance `x` [-]: the derivative of the interpolation of [`TrackProfile::at`].
+    pub fn slope(&self, x: f64) -> f64 {
+        let n = self.values.len();
+        let u = (x / self.spacing).rem_euclid(n as f64);
+        let i = (u.floor() as usize).min(n - 1);
+        let t = u - i as f64;
+        let v = |k: usize| self.values[k % n];
+        let (p0, p1, p2, p3) = (v(i + n - 1), v(i), v(i + 1), v(i + 2));
+        0.5 * ((p2 - p0)
+            + 2.0 * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * t
+            + 3.0 * (3.0 * (p1 - p2) + p3 - p0) * t * t)
+            / self.spacing
+    }
 }
 
 #[cfg(test)]
@@ -190,5 +204,11 @@ mod tests {
         }
         assert!((profile.at(4096.0 + 12.3) - profile.at(12.3)).abs() < 1e-12);
         assert!((profile.at(-4.0) - profile.at(4092.0)).abs() < 1e-12);
+        // The slope is the derivative of the interpolation.
+        for x in [0.0, 3.21, 100.0 + 0.5 * dx] {
+            let h = 1e-6;
+            let numeric = (profile.at(x + h) - profile.at(x - h)) / (2.0 * h);
+            assert!((profile.slope(x) - numeric).abs() < 1e-6 * numeric.abs().max(1e-3));
+        }
     }
 }
