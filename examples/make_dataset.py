@@ -1,0 +1,347 @@
+"""A labelled synthetic dataset for bearing diagnosis, made with the AxleBoxBearing FMU.
+
+Each run is one bearing condition: defect type (healthy / outer / inner / roller), defect width,
+defect position, shaft speed, car-body load and track seed, taken as a full grid of the given
+values or as ``--random N`` seeded draws from their ranges. Per run it stores the outer-ring
+accelerations ``outerRing.acceleration.y`` and ``.z`` sampled at ``--sample-rate`` (the
+communication step is 1/rate) after the first ``--discard`` seconds, optionally with white
+Gaussian sensor noise at ``--snr-db`` (per channel: noise power = mean square of the clean
+signal / 10^(SNR/10); seeded by (``--noise-seed``, run number), so reproducible and independent of
+the order in which runs finish).
+
+Writes, under ``--out DIR``:
+- ``DIR/plan.json``: the settings and the full list of runs (written first; a restart with other
+  settings is refused rather than mixing two datasets);
+- ``DIR/runs/<run_id>.npz``: ``time``, one array per signal, and ``metadata`` (a JSON string:
+  the run's parameters, start values, FMU GUID and version, status);
+- ``DIR/metadata.csv``: one row per finished run, rebuilt from the run files.
+
+Restartable: a run is done iff its file exists, loads and belongs to this plan; a run file is
+written to a temporary name and renamed, so an interrupted build leaves only whole files, and
+running the same command again makes exactly the missing runs. Runs are Dask tasks on workers
+that each reuse one loaded FMU (examples/fmu_pool.py).
+
+Choices, and why:
+- Track seed 0 means a smooth track on Table 1's support (read from the FMU); seed s >= 1 the
+  German low-disturbance track with seed s on the soft support of the track cases (MODEL.md §5, as
+  examples/paper_cases.py). The support values are in every metadata row.
+- Position applies to race defects (outer: fixed in space; inner: at t = 0, turning with the
+  shaft); a roller defect sits on roller 1 and has no position.
+- Healthy runs have no width or position, so the grid makes one healthy run per
+  (speed, load, track seed).
+
+Run: .venv/bin/python examples/make_dataset.py --out results/dataset           (grid, ~5 min)
+     .venv/bin/python examples/make_dataset.py --out results/ds --random 200 --seed 7 --snr-db 20
+     .venv/bin/python examples/make_dataset.py --out results/dataset_quick --quick
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import itertools
+import json
+import math
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import fmu_pool  # noqa: E402
+
+SIGNALS = ("outerRing.acceleration.y", "outerRing.acceleration.z")
+DEFECT_TYPES = ("healthy", "outer", "inner", "roller")
+PLAN_VERSION = 1
+COLUMNS = ("run_id", "defect", "width_m", "position_rad", "roller", "speed_rpm",
+           "carBodyLoad_N", "track_seed", "track_source", "supportStiffness", "supportDamping",
+           "sample_rate_hz", "duration_s", "discard_s", "snr_db", "noise_seed",
+           "noise_std_y", "noise_std_z", "samples", "wheelRailContactLost", "status",
+           "fmu_guid", "fmu_version", "file", "start_values")
+
+
+def start_values(run: dict, settings: dict) -> dict:
+    """FMU start values of one run (a plan entry); the support is always given explicitly."""
+    values = {"shaftSpeed": run["speed_rpm"] * math.pi / 30, "carBodyLoad": run["carBodyLoad_N"],
+              **settings["table1_support"]}
+    defect = run["defect"]
+    if defect in ("outer", "inner"):
+        values[f"{defect}RaceDefect.width"] = run["width_m"]
+        values[f"{defect}RaceDefect.angularPosition"] = run["position_rad"]
+    elif defect == "roller":
+        values["rollerDefect.width"] = run["width_m"]
+        values["rollerDefect.roller"] = run["roller"]
+    if run["track_seed"] > 0:
+        values.update(fmu_pool.TRACK)
+        values["track.seed"] = run["track_seed"]
+    return values
+
+
+def _condition(defect, width, position, speed, load, seed) -> dict:
+    return {"defect": defect,
+            "width_m": float(width) if defect != "healthy" else 0.0,
+            "position_rad": float(position) if defect in ("outer", "inner") else None,
+            "roller": 1 if defect == "roller" else None,
+            "speed_rpm": float(speed), "carBodyLoad_N": float(load), "track_seed": int(seed)}
+
+
+def grid_conditions(defects, widths, positions, speeds, loads, seeds) -> list[dict]:
+    conditions, seen = [], set()
+    for defect, width, position, speed, load, seed in itertools.product(
+            defects, widths, positions, speeds, loads, seeds):
+        condition = _condition(defect, width, position, speed, load, seed)
+        key = json.dumps(condition, sort_keys=True)
+        if key not in seen:
+            seen.add(key)
+            conditions.append(condition)
+    return conditions
+
+
+def random_conditions(n, seed, defects, widths, speeds, loads, seeds) -> list[dict]:
+    """``n`` draws: defect and track seed from the lists; width, speed and load uniform in the
+    range of the given values; position uniform in [0, 2π)."""
+    rng = np.random.default_rng(seed)
+    conditions = []
+    for _ in range(n):
+        defect = defects[rng.integers(len(defects))]
+        width = rng.uniform(min(widths), max(widths))
+        position = rng.uniform(0.0, 2 * math.pi)
+        speed = rng.uniform(min(speeds), max(speeds))
+        load = rng.uniform(min(loads), max(loads))
+        track = seeds[rng.integers(len(seeds))]
+        conditions.append(_condition(defect, width, position, speed, load, track))
+    return conditions
+
+
+def make_plan(conditions, settings: dict) -> dict:
+    runs = [{"run_id": f"run{i:05d}", **c} for i, c in enumerate(conditions)]
+    return {"version": PLAN_VERSION, "settings": settings, "runs": runs}
+
+
+def _atomic_write(path: Path, write):
+    """``write(file)`` into a temporary file beside ``path``, then rename it over ``path``."""
+    temporary = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    try:
+        with open(temporary, "wb") as f:
+            write(f)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(temporary, path)
+    finally:
+        if temporary.exists():
+            temporary.unlink()
+
+
+def add_noise(signal, snr_db: float, rng):
+    """``signal`` plus white Gaussian noise of power mean(signal²) / 10^(snr_db/10), and the
+    noise's standard deviation."""
+    power = float(np.mean(signal ** 2))
+    std = math.sqrt(power / 10 ** (snr_db / 10))
+    return signal + std * rng.standard_normal(len(signal)), std
+
+
+def run_record(run: dict, result: dict, settings: dict) -> tuple[dict, dict]:
+    """The arrays and the metadata of one finished run (noise added here, seeded per run)."""
+    arrays = {"time": result["time"]}
+    noise = {}
+    snr = settings["snr_db"]
+    ok = result["status"] == "ok"
+    rng = np.random.default_rng([settings["noise_seed"], int(run["run_id"][3:])])
+    for name in SIGNALS:
+        if snr is not None and ok:
+            arrays[name], noise[name] = add_noise(result[name], snr, rng)
+        else:
+            arrays[name], noise[name] = result[name], 0.0
+    values = start_values(run, settings)
+    metadata = {
+        **run,
+        "track_source": values.get("track.source", 1),
+        "supportStiffness": values["supportStiffness"],
+        "supportDamping": values["supportDamping"],
+        "sample_rate_hz": settings["sample_rate_hz"], "duration_s": settings["duration_s"],
+        "discard_s": settings["discard_s"], "snr_db": snr, "noise_seed": settings["noise_seed"],
+        "noise_std_y": noise[SIGNALS[0]], "noise_std_z": noise[SIGNALS[1]],
+        "samples": len(result["time"]),
+        "wheelRailContactLost": bool(result["wheelRailContactLost"]),
+        "status": result["status"],
+        "fmu_guid": settings["fmu_guid"], "fmu_version": settings["fmu_version"],
+        "file": f"runs/{run['run_id']}.npz", "start_values": values,
+    }
+    return arrays, metadata
+
+
+def write_run(out: Path, arrays: dict, metadata: dict):
+    def write(f):
+        np.savez(f, metadata=np.array(json.dumps(metadata, sort_keys=True)), **arrays)
+
+    _atomic_write(out / metadata["file"], write)
+
+
+def load_run(out: Path, run: dict):
+    """(arrays, metadata) of a finished run of this plan, or None if it is not done."""
+    path = out / "runs" / f"{run['run_id']}.npz"
+    if not path.is_file():
+        return None
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            metadata = json.loads(str(data["metadata"]))
+            arrays = {name: data[name] for name in ("time",) + SIGNALS}
+    except Exception:  # a damaged file (say, copied half-way) is not a finished run
+        return None
+    if any(metadata.get(k) != v for k, v in run.items()):
+        return None
+    if any(len(a) != metadata["samples"] for a in arrays.values()):
+        return None
+    return arrays, metadata
+
+
+def write_metadata_table(out: Path, plan: dict) -> int:
+    """Rebuilds DIR/metadata.csv from the run files; returns the number of finished runs."""
+    rows = []
+    for run in plan["runs"]:
+        loaded = load_run(out, run)
+        if loaded is not None:
+            rows.append(loaded[1])
+
+    def write(f):
+        import io
+
+        text = io.StringIO()
+        writer = csv.DictWriter(text, fieldnames=COLUMNS, extrasaction="ignore")
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({k: ("" if row.get(k) is None else
+                                 json.dumps(row[k], sort_keys=True) if k == "start_values" else
+                                 repr(row[k]) if isinstance(row[k], float) else row[k])
+                             for k in COLUMNS})
+        f.write(text.getvalue().encode())
+
+    _atomic_write(out / "metadata.csv", write)
+    return len(rows)
+
+
+def _open_plan(out: Path, plan: dict):
+    path = out / "plan.json"
+    if path.is_file():
+        existing = json.loads(path.read_text())
+        if existing != plan:
+            raise SystemExit(f"{out} holds a dataset made with other settings or runs "
+                             f"({path}); use another --out, or delete it to start over")
+        return
+    (out / "runs").mkdir(parents=True, exist_ok=True)
+    _atomic_write(path, lambda f: f.write(json.dumps(plan, indent=1, sort_keys=True).encode()))
+
+
+def build(out: Path, plan: dict, client=None, fmu=fmu_pool.DEFAULT_FMU, stop_after=None,
+          progress=True) -> dict:
+    """Makes the runs of ``plan`` not yet in ``out``; returns counts (done before, made, total)."""
+    out = Path(out)
+    _open_plan(out, plan)
+    settings = plan["settings"]
+    todo = [run for run in plan["runs"] if load_run(out, run) is None]
+    before = len(plan["runs"]) - len(todo)
+    step = 1.0 / settings["sample_rate_hz"]
+    tasks = {run["run_id"]: dict(start_values=start_values(run, settings),
+                                 stop_time=settings["duration_s"], step=step, outputs=SIGNALS,
+                                 discard=settings["discard_s"])
+             for run in todo}
+    by_id = {run["run_id"]: run for run in todo}
+    made = 0
+    results = fmu_pool.run_all(client, fmu, tasks, f"dataset ({before} done before)", progress)
+    try:
+        for run_id, result in results:
+            write_run(out, *run_record(by_id[run_id], result, settings))
+            made += 1
+            if stop_after is not None and made >= stop_after:
+                break
+    finally:
+        results.close()
+        finished = write_metadata_table(out, plan)
+    return {"before": before, "made": made, "finished": finished, "total": len(plan["runs"])}
+
+
+def fmu_identity(fmu) -> tuple[str, str, dict]:
+    """GUID, version and Table 1's support (the start values) from the FMU's model description."""
+    from fmpy import read_model_description
+
+    md = read_model_description(str(fmu), validate=False)
+    support = {v.name: float(v.start) for v in md.modelVariables
+               if v.name in ("supportStiffness", "supportDamping")}
+    return md.guid, md.version, support
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--out", type=Path, required=True, help="dataset directory")
+    p.add_argument("--defects", nargs="+", choices=DEFECT_TYPES, default=list(DEFECT_TYPES))
+    p.add_argument("--widths", type=float, nargs="+", default=[1e-3, 2e-3, 3.132e-3],
+                   metavar="M", help="defect widths [m] (random: their range)")
+    p.add_argument("--positions", type=float, nargs="+",
+                   default=[math.pi / 2, 2 * math.pi - 5.5], metavar="RAD",
+                   help="race-defect positions [rad] (random: uniform in [0, 2π))")
+    p.add_argument("--speeds", type=float, nargs="+", default=[1200.0, 1590.0, 2000.0],
+                   metavar="RPM", help="shaft speeds [rpm] (random: their range)")
+    p.add_argument("--loads", type=float, nargs="+", default=[21250.0], metavar="N",
+                   help="car-body loads [N] (random: their range)")
+    p.add_argument("--track-seeds", type=int, nargs="+", default=[0, 1], metavar="S",
+                   help="track seeds; 0 = smooth track (random: drawn from the list)")
+    p.add_argument("--random", type=int, metavar="N", help="N random draws instead of the grid")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random draws")
+    p.add_argument("--duration", type=float, default=0.6, help="simulated time per run [s]")
+    p.add_argument("--discard", type=float, default=0.1, help="start-up not stored [s]")
+    p.add_argument("--sample-rate", type=float, default=20000.0, help="samples per second [Hz]")
+    p.add_argument("--snr-db", type=float, help="add white sensor noise at this SNR [dB]")
+    p.add_argument("--noise-seed", type=int, default=0)
+    p.add_argument("--workers", type=int, default=2,
+                   help="LocalCluster worker processes (0: run here without Dask)")
+    p.add_argument("--scheduler", help="tcp://host:port of an existing Dask scheduler")
+    p.add_argument("--fmu", type=Path, default=fmu_pool.DEFAULT_FMU)
+    p.add_argument("--quick", action="store_true",
+                   help="smoke test: 4 runs (healthy/outer/inner/roller), 0.05 s each")
+    p.add_argument("--stop-after", type=int, metavar="K",
+                   help="(for tests) stop after making K runs, as if interrupted")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return p
+
+
+def plan_from_args(args) -> dict:
+    if args.quick:
+        args.widths, args.positions, args.speeds = [3.132e-3], [2 * math.pi - 5.5], [1590.0]
+        args.loads, args.track_seeds, args.duration, args.discard = [21250.0], [0], 0.05, 0.01
+    if args.random is not None:
+        conditions = random_conditions(args.random, args.seed, args.defects, args.widths,
+                                       args.speeds, args.loads, args.track_seeds)
+    else:
+        conditions = grid_conditions(args.defects, args.widths, args.positions, args.speeds,
+                                     args.loads, args.track_seeds)
+    guid, version, support = fmu_identity(args.fmu)
+    settings = {"sample_rate_hz": args.sample_rate, "duration_s": args.duration,
+                "discard_s": args.discard, "snr_db": args.snr_db, "noise_seed": args.noise_seed,
+                "signals": list(SIGNALS), "fmu_guid": guid, "fmu_version": version,
+                "table1_support": support, "random": args.random,
+                "seed": args.seed if args.random is not None else None}
+    return make_plan(conditions, settings)
+
+
+def main(argv=None) -> int:
+    args = parser().parse_args(argv)
+    if not args.fmu.is_file():
+        print(f"{args.fmu} not found: run `make fmu` first", file=sys.stderr)
+        return 1
+    plan = plan_from_args(args)
+    progress = not args.no_progress
+    if args.workers == 0 and not args.scheduler:
+        counts = build(args.out, plan, None, args.fmu, args.stop_after, progress)
+    else:
+        with fmu_pool.open_client(args.scheduler, args.workers) as client:
+            counts = build(args.out, plan, client, args.fmu, args.stop_after, progress)
+    print(f"{args.out}: {counts['finished']}/{counts['total']} runs finished "
+          f"({counts['before']} before, {counts['made']} made now); "
+          f"metadata in {args.out / 'metadata.csv'}")
+    return 0 if counts["finished"] == counts["total"] else 3
+
+
+if __name__ == "__main__":
+    sys.exit(main())
