@@ -22,9 +22,11 @@ FMU reuse and the progress bar exist once.
 
 The FMU returns fmi2Warning once, at the first wheel–rail contact loss; fmpy raises only for
 statuses above Warning, so a run goes on, and ``run`` reports ``wheelRailContactLost`` (true if it
-was true after any step). A run that the FMU refuses (fmi2Discard/fmi2Error) comes back with
-``status`` "error: ..." (the FMU's last log message) and the samples up to that point; the next
-run's ``fmi2Reset`` recovers the instance.
+was true after any step) and ``contactLostAfterDiscard`` (the same over the kept samples only: on a
+generated track the start-up transient can lose the contact although the analysed part keeps it).
+A run that the FMU refuses (fmi2Discard/fmi2Error) comes back with ``status`` "error: ..." (the
+exception and the FMU's last log message, if any) and the samples up to that point; the next run's
+``fmi2Reset`` recovers the instance.
 """
 
 from __future__ import annotations
@@ -115,8 +117,9 @@ class LoadedFMU:
 
         Returns ``time`` and one float64 array per Real output (the samples at t >= ``discard``;
         t = 0 is the state after initialization), ``wheelRailContactLost`` (bool, over the whole
-        run), ``status`` ("ok" or "error: ..."), ``wall`` [s] and ``instance_runs`` (how many
-        runs this instance has made, this one included).
+        run), ``contactLostAfterDiscard`` (over the steps ending at t >= ``discard``), ``status``
+        ("ok" or "error: ..."), ``wall`` [s] and ``instance_runs`` (how many runs this instance
+        has made, this one included).
         """
         from fmpy.fmi1 import FMICallException
 
@@ -127,24 +130,25 @@ class LoadedFMU:
         vrs = [self.variables[name].valueReference for name in outputs]
         lost_vr = [self.variables["wheelRailContactLost"].valueReference]
         samples = np.full((steps + 1, len(vrs)), np.nan)
+        lost_at = np.zeros(steps + 1, dtype=bool)
         s = self.slave
         if self.runs > 0:
             s.reset()
         self.runs += 1
         self.messages.clear()
-        status, lost, done = "ok", False, 0
+        status, done = "ok", 0
         try:
             s.setupExperiment(startTime=0.0, stopTime=stop_time)
             s.enterInitializationMode()
             self._set(start_values)
             s.exitInitializationMode()
             samples[0] = s.getReal(vrs)
-            lost = bool(s.getBoolean(lost_vr)[0])
+            lost_at[0] = s.getBoolean(lost_vr)[0]
             for n in range(steps):
                 t = n * step
                 s.doStep(currentCommunicationPoint=t, communicationStepSize=(n + 1) * step - t)
                 samples[n + 1] = s.getReal(vrs)
-                lost = lost or bool(s.getBoolean(lost_vr)[0])
+                lost_at[n + 1] = s.getBoolean(lost_vr)[0]
                 done = n + 1
         except FMICallException as error:
             log = f" (log: {self.messages[-1][1]})" if self.messages else ""
@@ -154,8 +158,9 @@ class LoadedFMU:
         result = {"time": times[keep]}
         for j, name in enumerate(outputs):
             result[name] = samples[keep, j]
-        result.update(wheelRailContactLost=lost, status=status, instance_runs=self.runs,
-                      wall=time.perf_counter() - started)
+        result.update(wheelRailContactLost=bool(lost_at.any()),
+                      contactLostAfterDiscard=bool(lost_at[keep].any()), status=status,
+                      instance_runs=self.runs, wall=time.perf_counter() - started)
         return result
 
 

@@ -57,7 +57,8 @@ PLAN_VERSION = 1
 COLUMNS = ("run_id", "defect", "width_m", "position_rad", "roller", "speed_rpm",
            "carBodyLoad_N", "track_seed", "track_source", "supportStiffness", "supportDamping",
            "sample_rate_hz", "duration_s", "discard_s", "snr_db", "noise_seed",
-           "noise_std_y", "noise_std_z", "samples", "wheelRailContactLost", "status",
+           "noise_std_y", "noise_std_z", "samples", "wheelRailContactLost",
+           "contactLostAfterDiscard", "status",
            "fmu_guid", "fmu_version", "file", "start_values")
 
 
@@ -164,6 +165,7 @@ def run_record(run: dict, result: dict, settings: dict) -> tuple[dict, dict]:
         "noise_std_y": noise[SIGNALS[0]], "noise_std_z": noise[SIGNALS[1]],
         "samples": len(result["time"]),
         "wheelRailContactLost": bool(result["wheelRailContactLost"]),
+        "contactLostAfterDiscard": bool(result["contactLostAfterDiscard"]),
         "status": result["status"],
         "fmu_guid": settings["fmu_guid"], "fmu_version": settings["fmu_version"],
         "file": f"runs/{run['run_id']}.npz", "start_values": values,

@@ -14,7 +14,10 @@ Choices, and why:
   like support (supportStiffness 1e6 N/m, supportDamping 1e4 N·s/m) instead of Table 1's
   2.5e9 N/m: a wheelset held that rigidly cannot follow millimetre irregularities and loses the
   wheel-rail contact (MODEL.md §5). The same seed gives the same track at every speed (§7).
-  A run that loses the contact anyway is kept and flagged (column wheelRailContactLost).
+  A run that loses the contact anyway is kept and flagged: wheelRailContactLost over the whole
+  run, contactLostAfterDiscard over the analysed part (the figure marks these). On the generated
+  track the start-up transient (t < 0.07 s) loses the contact in every run we made; the analysed
+  part kept it in all runs of the default sweep.
 - RMS over t >= 0.1 s (the start-up transient discarded) of the samples every
   ``--output-interval``; the mean is not removed (it is ~0 for an acceleration).
 
@@ -48,6 +51,7 @@ DEFECTS = {
 TRACK = {**fmu_pool.TRACK, "track.seed": 1}
 DEFAULT_SPEEDS = tuple(np.linspace(600, 2400, 7))
 COLUMNS = ("track", "defect", "speed_rpm", "shaftSpeed_rad_s", "rms_az", "wheelRailContactLost",
+           "contactLostAfterDiscard",
            "status", "samples", "wall_s")
 
 
@@ -75,6 +79,7 @@ def sweep(cases, client=None, fmu=fmu_pool.DEFAULT_FMU, duration=0.6, discard=0.
                       "shaftSpeed_rad_s": case[2] * math.pi / 30,
                       "rms_az": float(np.sqrt(np.mean(signal ** 2))),
                       "wheelRailContactLost": result["wheelRailContactLost"],
+                      "contactLostAfterDiscard": result["contactLostAfterDiscard"],
                       "status": result["status"], "samples": len(signal),
                       "wall_s": round(result["wall"], 2)}
     return [rows[case] for case in cases]
@@ -104,7 +109,7 @@ def figure(rows, path: Path, duration: float, discard: float):
                 continue
             ax.plot([r["speed_rpm"] for r in mine], [r["rms_az"] for r in mine], "o-",
                     label=defect)
-            lost = [r for r in mine if r["wheelRailContactLost"]]
+            lost = [r for r in mine if r["contactLostAfterDiscard"]]
             if lost:
                 ax.plot([r["speed_rpm"] for r in lost], [r["rms_az"] for r in lost], "kx",
                         ms=9, label="_contact lost")
@@ -117,7 +122,7 @@ def figure(rows, path: Path, duration: float, discard: float):
             ax.legend()
     axes[0].set_ylabel("RMS of outer-ring a_z [m/s²]")
     fig.suptitle(f"Outer-ring vertical acceleration vs speed ({duration - discard:.2f} s after "
-                 f"{discard:.2f} s; x = wheel-rail contact lost)")
+                 f"{discard:.2f} s; x = wheel-rail contact lost after {discard:.2f} s)")
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
@@ -159,7 +164,8 @@ def main(argv=None) -> int:
     for row in rows:
         print(f"{'track ' if row['track'] else 'smooth'} {row['defect']:8s} "
               f"{row['speed_rpm']:6.0f} rpm  RMS {row['rms_az']:10.4g} m/s²"
-              f"{'  CONTACT LOST' if row['wheelRailContactLost'] else ''}"
+              f"{'  contact lost in start-up' if row['wheelRailContactLost'] else ''}"
+              f"{', CONTACT LOST after it' if row['contactLostAfterDiscard'] else ''}"
               f"{'  ' + row['status'] if row['status'] != 'ok' else ''}")
     print(f"wrote {args.out / 'speed_sweep.csv'} and {args.out / 'speed_sweep.png'}")
     return 0 if all(row["status"] == "ok" for row in rows) else 2
