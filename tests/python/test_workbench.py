@@ -1,0 +1,193 @@
+"""The user's workbench: the Dask speed sweep (examples/speed_sweep.py), the restartable dataset
+builder (examples/make_dataset.py) and the FMU reuse they share (examples/fmu_pool.py).
+
+Short runs only (≤ 0.05 s simulated each). Values are compared bit for bit: every run is
+deterministic, whichever worker makes it and in whatever order.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import fmu_pool
+import make_dataset
+import speed_sweep
+from bearing_runs import simulate
+
+SCRIPT = fmu_pool.ROOT / "examples" / "make_dataset.py"
+
+
+def test_speed_sweep_on_two_dask_workers_equals_the_sequential_sweep(fmu_path):
+    cases = [(False, "outer", 900.0), (False, "outer", 2100.0),
+             (True, "roller", 900.0), (True, "roller", 2100.0)]
+    options = dict(fmu=fmu_path, duration=0.05, discard=0.01, progress=False)
+    sequential = speed_sweep.sweep(cases, None, **options)
+    with fmu_pool.open_client(None, workers=2) as client:
+        parallel = speed_sweep.sweep(cases, client, **options)
+        # Each worker process loaded the FMU once and reused it: its runs count 1, 2, ...
+        runs = fmu_pool.run_all(client, fmu_path, {
+            i: dict(start_values={}, stop_time=1e-4, step=1e-5, outputs=("cageSpeed",))
+            for i in range(6)}, progress=False)
+        per_worker = {}
+        for _, result in runs:
+            per_worker.setdefault(result["pid"], []).append(result["instance_runs"])
+    for s, p in zip(sequential, parallel):
+        print(s["track"], s["defect"], s["speed_rpm"], s["rms_az"], p["rms_az"])
+        assert s["status"] == p["status"] == "ok"
+        assert p["rms_az"] == s["rms_az"], (s, p)
+        assert p["wheelRailContactLost"] == s["wheelRailContactLost"]
+        assert p["contactLostAfterDiscard"] == s["contactLostAfterDiscard"]
+        assert p["samples"] == s["samples"] == 4001
+    assert len(set(r["rms_az"] for r in sequential)) == 4  # four different runs
+    assert len(per_worker) == 2, per_worker
+    for counts in per_worker.values():
+        # 4 sweep runs came before on the two workers; numbering goes on without restarting
+        assert counts == sorted(counts) and len(set(counts)) == len(counts), per_worker
+    assert sum(max(c) for c in per_worker.values()) == 4 + 6
+
+
+def _build(out, *options, stop_after=None):
+    """make_dataset.py in a subprocess on a 2-worker LocalCluster."""
+    command = [sys.executable, str(SCRIPT), "--out", str(out), "--workers", "2", "--no-progress",
+               *options] + (["--stop-after", str(stop_after)] if stop_after else [])
+    return subprocess.run(command, capture_output=True, text=True, timeout=120)
+
+
+def _rows(out):
+    with open(out / "metadata.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def _arrays(out, row):
+    with np.load(out / row["file"], allow_pickle=False) as data:
+        return {k: data[k] for k in data.files}
+
+
+# The dataset of tests (b) and (c): 4 defect types at 1590 rpm, 0.05 s (0.04 s kept) at 100 kHz.
+DATASET = ["--quick", "--sample-rate", "100000"]
+SNR = ["--snr-db", "20", "--noise-seed", "5"]
+
+
+@pytest.fixture(scope="module")
+def reference(fmu_path, tmp_path_factory):
+    """Uninterrupted builds, in this process and without Dask: noisy and noise-free."""
+    out = tmp_path_factory.mktemp("reference")
+    assert make_dataset.main(["--out", str(out / "noisy"), "--workers", "0", "--no-progress",
+                              *DATASET, *SNR]) == 0
+    assert make_dataset.main(["--out", str(out / "clean"), "--workers", "0", "--no-progress",
+                              *DATASET]) == 0
+    return out / "noisy", out / "clean"
+
+
+def test_interrupted_and_restarted_dataset_equals_the_uninterrupted_one(reference, tmp_path):
+    out = tmp_path / "restarted"
+    first = _build(out, *DATASET, *SNR, stop_after=2)
+    assert first.returncode == 3, first.stderr  # stopped before the end
+    assert len(_rows(out)) == 2 and len(list((out / "runs").glob("*.npz"))) == 2
+    # A damaged run file (a copy broken off, say) is not a finished run: it is made again.
+    missing = sorted({f"run{i:05d}.npz" for i in range(4)} -
+                     {p.name for p in (out / "runs").glob("*.npz")})
+    (out / "runs" / missing[0]).write_bytes(b"PK\x03\x04 not a whole file")
+    # Another dataset in the same directory is refused, the files untouched.
+    other = _build(out, *DATASET, "--snr-db", "10")
+    assert other.returncode != 0 and "other settings" in other.stderr
+    second = _build(out, *DATASET, *SNR)
+    assert second.returncode == 0, second.stderr
+    assert "2 before, 2 made now" in second.stdout, second.stdout
+    # Nothing left to do: a third start makes nothing.
+    assert "4 before, 0 made now" in _build(out, *DATASET, *SNR).stdout
+
+    ref_rows, rows = _rows(reference[0]), _rows(out)
+    assert [r["run_id"] for r in rows] == [r["run_id"] for r in ref_rows] == \
+        [f"run{i:05d}" for i in range(4)]
+    assert not list((out / "runs").glob(".*"))  # no temporary files left
+    for ref_row, row in zip(ref_rows, rows):
+        assert row == ref_row
+        ref, mine = _arrays(reference[0], ref_row), _arrays(out, row)
+        assert sorted(mine) == ["metadata", "outerRing.acceleration.y",
+                                "outerRing.acceleration.z", "time"]
+        for name in ("time", "outerRing.acceleration.y", "outerRing.acceleration.z"):
+            assert mine[name].tobytes() == ref[name].tobytes(), (row["run_id"], name)
+            assert len(mine[name]) == int(row["samples"]) == 4001
+        # The file's own metadata is its table row.
+        metadata = json.loads(str(mine["metadata"]))
+        assert metadata["run_id"] == row["run_id"] and metadata["file"] == row["file"]
+        assert metadata["defect"] == row["defect"] and metadata["status"] == row["status"] == "ok"
+        assert repr(metadata["width_m"]) == row["width_m"]
+        assert metadata["fmu_guid"] == row["fmu_guid"] and row["fmu_guid"].startswith("{")
+        assert json.loads(row["start_values"]) == metadata["start_values"]
+    assert {r["defect"] for r in rows} == {"healthy", "outer", "inner", "roller"}
+
+
+def _snr_db(clean, noisy):
+    return 10 * math.log10(np.mean(clean ** 2) / np.mean((noisy - clean) ** 2))
+
+
+def test_sensor_noise_has_the_requested_snr_and_is_reproducible(reference, tmp_path):
+    noisy, clean = reference
+    for row_noisy, row_clean in zip(_rows(noisy), _rows(clean)):
+        a, b = _arrays(noisy, row_noisy), _arrays(clean, row_clean)
+        for name, std in (("outerRing.acceleration.y", "noise_std_y"),
+                          ("outerRing.acceleration.z", "noise_std_z")):
+            snr = _snr_db(b[name], a[name])
+            print(row_noisy["run_id"], row_noisy["defect"], name, f"{snr:.3f} dB")
+            assert abs(snr - 20.0) < 0.5, (row_noisy["run_id"], name, snr)
+            assert float(row_noisy[std]) > 0 and float(row_clean[std]) == 0
+    # Same seed: bit-identical; another seed: other noise, the same SNR.
+    for directory, seed in (("again", "5"), ("other", "6")):
+        assert make_dataset.main(["--out", str(tmp_path / directory), "--workers", "0",
+                                  "--no-progress", *DATASET, "--snr-db", "20",
+                                  "--noise-seed", seed]) == 0
+    for row, row_clean in zip(_rows(noisy), _rows(clean)):
+        first, b = _arrays(noisy, row), _arrays(clean, row_clean)
+        again = _arrays(tmp_path / "again", row)
+        other = _arrays(tmp_path / "other", row)
+        for name in ("outerRing.acceleration.y", "outerRing.acceleration.z"):
+            assert again[name].tobytes() == first[name].tobytes()
+            assert not np.array_equal(other[name], first[name])
+            assert abs(_snr_db(b[name], other[name]) - 20.0) < 0.5
+
+
+def _outputs(model_description):
+    return [v.name for v in model_description.modelVariables
+            if v.causality == "output" and v.type == "Real"]
+
+
+def test_a_reused_instance_after_fmi2reset_equals_a_fresh_instance(fmu_path, model_description):
+    outputs = _outputs(model_description)
+    # Contact loss on a rough track with Table 1's rigid support: the warning-once flag and the
+    # contact state must be reset too.
+    lossy = {"track.source": 3, "track.seed": 1, "shaftSpeed": 250.0}
+    defect = {"innerRaceDefect.width": 2e-3, "rollerDefect.width": 1e-3, "rollerDefect.roller": 3,
+              **fmu_pool.TRACK, "track.seed": 4}
+    reused = fmu_pool.LoadedFMU(fmu_path)
+    try:
+        first_lossy = reused.simulate(lossy, 0.05, 1e-5, outputs)
+        after_lossy = reused.simulate(defect, 0.02, 1e-5, outputs)
+        again_lossy = reused.simulate(lossy, 0.05, 1e-5, outputs)
+        assert reused.runs == 3 and reused.instantiations == 1
+    finally:
+        reused.close()
+    fresh = fmu_pool.LoadedFMU(fmu_path)
+    try:
+        fresh_defect = fresh.simulate(defect, 0.02, 1e-5, outputs)
+        assert fresh.runs == 1
+    finally:
+        fresh.close()
+    assert first_lossy["wheelRailContactLost"] and again_lossy["wheelRailContactLost"]
+    assert again_lossy["contactLostAfterDiscard"] == first_lossy["contactLostAfterDiscard"]
+    assert not fresh_defect["wheelRailContactLost"]
+    for name in ["time"] + outputs:
+        assert after_lossy[name].tobytes() == fresh_defect[name].tobytes(), name
+        assert again_lossy[name].tobytes() == first_lossy[name].tobytes(), name
+    # And the worker driver steps exactly as fmpy's simulate_fmu does.
+    reference = simulate(fmu_path, defect, 0.02, 1e-5, outputs[:4])
+    for name in ["time"] + outputs[:4]:
+        assert np.asarray(reference[name]).tobytes() == fresh_defect[name].tobytes(), name
