@@ -15,9 +15,10 @@ Choices, and why:
   2.5e9 N/m: a wheelset held that rigidly cannot follow millimetre irregularities and loses the
   wheel-rail contact (MODEL.md §5). The same seed gives the same track at every speed (§7).
   A run that loses the contact anyway is kept and flagged: wheelRailContactLost over the whole
-  run, contactLostAfterDiscard over the analysed part (the figure marks these). On the generated
-  track the start-up transient (t < 0.07 s) loses the contact in every run we made; the analysed
-  part kept it in all runs of the default sweep.
+  run, contactLostAfterDiscard over the analysed part (the figure marks these). In the default
+  sweep every track run loses the contact in the start-up transient, and every track run at
+  900 rpm and above loses it in the analysed part too (even on the soft support): read the
+  track panel with that in mind.
 - RMS over t >= 0.1 s (the start-up transient discarded) of the samples every
   ``--output-interval``; the mean is not removed (it is ~0 for an acceleration).
 
