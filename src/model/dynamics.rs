@@ -763,8 +763,10 @@ impl Model {
         }
     }
 
-    /// Finite state, rollers between the races within a roller radius, rings within 10 mm of
-    /// their frame / each other: anything else means the integration has blown up.
+    /// Finite state, rollers between the races within a roller radius, the rings within 10 mm of
+    /// each other and the housing within 250 mm of its frame (a soft primary suspension
+    /// carrying the car body deflects by tens of millimetres; more is a blow-up): anything else
+    /// means the integration has diverged.
     fn check_state(&self) -> Result<(), String> {
         if let Some(i) = self.state.iter().position(|v| !v.is_finite()) {
             return Err(format!("state component {i} is not finite"));
@@ -779,17 +781,19 @@ impl Model {
                 ));
             }
         }
-        let relative = [
+        let to_frame = [
             self.state[OUTER_Y] - self.inputs.frame_displacement[0],
             self.state[OUTER_Z] - self.inputs.frame_displacement[1],
+        ];
+        let between = [
             self.state[INNER_Y] - self.state[OUTER_Y],
             self.state[INNER_Z] - self.state[OUTER_Z],
         ];
-        if relative.iter().any(|d| d.abs() > 0.01) {
+        if to_frame.iter().any(|d| d.abs() > 0.25) || between.iter().any(|d| d.abs() > 0.01) {
             return Err(format!(
-                "ring displacement beyond 10 mm (outer vs frame {:.3e}, {:.3e} m; inner vs \
-                 outer {:.3e}, {:.3e} m)",
-                relative[0], relative[1], relative[2], relative[3]
+                "ring displacement out of range (housing vs frame {:.3e}, {:.3e} m, limit \
+                 0.25 m; inner vs outer ring {:.3e}, {:.3e} m, limit 0.01 m)",
+                to_frame[0], to_frame[1], between[0], between[1]
             ));
         }
         Ok(())
