@@ -1,0 +1,217 @@
+"""The FMU coupled to an external vehicle model and track (examples/cosim_vehicle.py).
+
+The quarter bogie m_g rides on the FMU's support, which stands in for the primary suspension
+(k_p = 5e6 N/m, see cosim_vehicle's docstring for why not 1e6); the car-body load W reaches the
+housing through it (carBodyLoad = 0, staticWheelLoadOverride = W + m_g g + bearing weight).
+All runs use the FMU's default 1 us substep and at most 0.3 s of simulated time.
+"""
+
+from __future__ import annotations
+
+import math
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+import pytest
+
+from cosim_vehicle import (
+    Bogie,
+    FmpyBackend,
+    Scenario,
+    VehicleMaster,
+    bearing_weight,
+    cosine_dip,
+    run_fmpy,
+    run_libcosim,
+    step_sequence,
+)
+from fmu_driver import LogCapture
+
+US = 1000  # ns
+
+
+def smooth_dip():
+    """0.3 mm cosine dip over 3 m, from 2 m (flat at the start: the FMU starts at rest)."""
+    return cosine_dip(0.3e-3, 3.0, 2.0)
+
+
+def zero_crossing_frequency(t, x):
+    """Frequency from the upward zero crossings of x (linear interpolation between samples)."""
+    i = np.nonzero((x[:-1] < 0) & (x[1:] >= 0))[0]
+    crossings = t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])
+    assert len(crossings) >= 3, "too few periods"
+    return (len(crossings) - 1) / (crossings[-1] - crossings[0])
+
+
+def test_static_deflection_after_release_from_the_unloaded_suspension(fmu_path):
+    """The FMU starts with the suspension unloaded (P0 = bearing weight, carBodyLoad 0); at t = 0
+    the bogie, carrying W, is released: the system must settle at the static deflection
+    (W + m_g g)/k_p, and the suspension force must balance W + m_g g. c_p = 3e4 (zeta = 0.27):
+    the transient decays as exp(-c_p t/(2 m_g)) ~ 5e-4 by 0.3 s."""
+    bogie = Bogie(damping=3.0e4)
+    r = run_fmpy(fmu_path, Scenario(bogie=bogie, preloaded=False), step_sequence(0.3))
+    late = r["time"] >= 0.2
+    deflection = r["outerRing.displacement.z"] - r["bogie.z"]  # housing above frame = carrying
+    mean_deflection = float(np.mean(deflection[late]))
+    mean_force = float(np.mean(-r["supportForce.z"][late]))
+    expected = bogie.static_deflection
+    print(f"static deflection {mean_deflection * 1e3:.5f} mm (expected {expected * 1e3:.5f} mm), "
+          f"suspension force {mean_force:.2f} N (expected {bogie.static_load:.2f} N), "
+          f"bogie settled at {np.mean(r['bogie.z'][late]) * 1e3:.4f} mm")
+    assert abs(mean_deflection - expected) < 0.01 * expected
+    assert abs(mean_force - bogie.static_load) < 0.01 * bogie.static_load
+    # ... and the rail carries everything: W + m_g g + bearing weight.
+    assert abs(np.mean(r["wheelRailForce"][late]) - (bogie.static_load + 889.4 * 9.81)) < 0.01 * 35861
+    assert not r["wheelRailContactLost"].any()
+
+
+def test_bogie_bounce_frequency(fmu_path):
+    """Free response of the bogie from a 0.5 mm offset, light damping (c_p = 200 N s/m). The
+    wheelset is effectively rigid on the rail at 14.5 Hz: the wheel-rail contact (small-signal
+    stiffness ~9.6e8 N/m) and the roller contacts are ~200 times stiffer than k_p and the
+    wheelset-on-rail mode lies near 160 Hz, so the series compliance lowers the bounce frequency
+    by about k_p/(2 k_contact) ~ 0.3 %; the coupling's step lag (omega h ~ 0.01) is smaller."""
+    bogie = Bogie(damping=200.0)
+    r = run_fmpy(fmu_path, Scenario(bogie=bogie, initial_offset=0.5e-3), step_sequence(0.3, (100,)))
+    measured = zero_crossing_frequency(r["time"], r["bogie.z"] - np.mean(r["bogie.z"]))
+    print(f"bounce frequency {measured:.4f} Hz, sqrt(k_p/m_g)/(2 pi) = {bogie.bounce_frequency:.4f} Hz, "
+          f"ratio {measured / bogie.bounce_frequency:.5f}")
+    assert abs(measured / bogie.bounce_frequency - 1) < 0.03
+
+
+def test_result_does_not_depend_on_the_communication_step_sequence(fmu_path):
+    """Constant 50 us against alternating 50/100 us steps, compared at the shared points (every
+    point of the alternating sequence is a multiple of 50 us). Bogie offset 0.5 mm and a
+    0.3 mm external dip. Tolerance: the coupling error is of order (omega h)^2 for the bogie, but
+    the staircase track input (canInterpolateInputs = false) feeds the stiff wheel-rail contact a
+    sawtooth of about V h |dTI/dx| / 2 (~0.5 um ~ 0.5 kN), and the held frame input a staircase
+    into the support. Measured: bogie 0.08 %, suspension force 1.4 % of their ranges (largest
+    where the bogie moves fastest, also on a smooth track), wheel-rail force 1.6 % of its mean.
+    Held to 1 %, 2 % and 5 %."""
+    scenario = Scenario(initial_offset=0.5e-3, track="external", profile=smooth_dip())
+    a = run_fmpy(fmu_path, scenario, step_sequence(0.15, (50,)))
+    b = run_fmpy(fmu_path, scenario, step_sequence(0.15, (50, 100)))
+    index = np.searchsorted(a["time"], b["time"] - 1e-12)
+    assert np.allclose(a["time"][index], b["time"], rtol=0, atol=1e-12)
+    report = {}
+    for name in ("bogie.z", "supportForce.z", "wheelRailForce"):
+        x, y = a[name][index], b[name]
+        scale = np.ptp(x) if name != "wheelRailForce" else np.mean(x)
+        report[name] = float(np.max(np.abs(x - y)) / scale)
+    print("max |constant - variable| / scale:", {k: f"{v:.3g}" for k, v in report.items()})
+    assert report["bogie.z"] < 0.01
+    assert report["supportForce.z"] < 0.02
+    assert report["wheelRailForce"] < 0.05
+
+
+def test_external_track_input_and_contact_loss(fmu_path):
+    """track.source = external: trackIrregularityAtWheel is the input; the wheel-rail force
+    responds to a small step with the small-signal stiffness 1.5 P0^(1/3)/G (read right after
+    the set, before any step: the force is a direct function of the input); a 1 mm dip loses the
+    contact: fmi2Warning from that doStep only, with a log line, and wheelRailContactLost."""
+    log = LogCapture()
+    fmu = FmpyBackend(fmu_path, log=log)
+    try:
+        bogie = Bogie()
+        master = VehicleMaster(Scenario(bogie=bogie, track="external", profile=lambda x: 0.0))
+        fmu.initialize(master.fmu_parameters(bearing_weight(fmu.md, {})), master.initial_inputs())
+        p0, g = (fmu.slave.getReal([fmu.vars[n].valueReference for n in ("staticWheelLoad", "wheelRailConstant")]))
+        assert abs(p0 - (bogie.static_load + 889.4 * 9.81)) < 1e-6 * p0
+        before = fmu.get(["wheelRailForce", "trackIrregularityAtWheel"])
+        assert before["wheelRailForce"] == pytest.approx(p0, rel=1e-9)
+        step = 1e-9
+        fmu.set({"trackIrregularity": step})
+        after = fmu.get(["wheelRailForce", "trackIrregularityAtWheel"])
+        assert after["trackIrregularityAtWheel"] == step
+        stiffness = (after["wheelRailForce"] - before["wheelRailForce"]) / step
+        expected = 1.5 * p0 ** (1 / 3) / g
+        print(f"dP/dTI = {stiffness:.6e} N/m, 1.5 P0^(1/3)/G = {expected:.6e} N/m "
+              f"(rel. diff {stiffness / expected - 1:.2e})")
+        assert abs(stiffness / expected - 1) < 1e-4
+
+        # Steps with a held input (frame held at its static position): the output follows it.
+        t, h = 0, 100 * US
+        for value in (0.0, 0.1e-3, -0.05e-3):
+            out = fmu.step(t, h, {"trackIrregularity": value})
+            t += h
+            assert out["trackIrregularityAtWheel"] == value
+        assert fmu.statuses == [0, 0, 0]
+        log.records.clear()
+
+        for _ in range(20):
+            out = fmu.step(t, h, {"trackIrregularity": -1.0e-3})
+            t += h
+            if len(fmu.statuses) == 4:
+                assert out["wheelRailContactLost"]
+                assert out["wheelRailForce"] == 0.0
+        assert fmu.statuses[3] == 1, fmu.statuses
+        assert fmu.statuses[4:] == [0] * 19, fmu.statuses
+        warnings = [m for s, _, m in log.records if s == 1]
+        print("warning:", warnings)
+        assert len(warnings) == 1 and "contact" in warnings[0].lower()
+    finally:
+        fmu.close()
+
+
+def test_generated_track_is_a_function_of_distance(fmu_path):
+    """germanLowDisturbance at two speeds: trackIrregularityAtWheel against distance must agree.
+    The slower run (half speed) takes double steps, so its points fall on the same distances
+    (to round-off) and the interpolation adds no error of its own."""
+    speed = 166.504410640259
+    fast = run_fmpy(fmu_path, Scenario(track="germanLowDisturbance"), step_sequence(0.04, (100,)))
+    slow = run_fmpy(fmu_path, Scenario(track="germanLowDisturbance", parameters={"shaftSpeed": speed / 2}),
+                    step_sequence(0.08, (200,)))
+    assert np.ptp(fast["trackIrregularityAtWheel"]) > 1e-4  # the track does vary over 2.9 m
+    assert abs(slow["distance"][-1] - fast["distance"][-1]) < 1e-9
+    interpolated = np.interp(fast["distance"], slow["distance"], slow["trackIrregularityAtWheel"])
+    difference = float(np.max(np.abs(interpolated - fast["trackIrregularityAtWheel"])))
+    print(f"max |TI_fast(x) - TI_slow(x)| = {difference:.3e} m over {fast['distance'][-1]:.3f} m")
+    assert difference < 1e-9
+
+
+def test_libcosim_runs_the_same_coupling(fmu_path):
+    """The same master (cosim_vehicle.VehicleMaster) drives the FMU inside libcosim's execution
+    (initial values, override manipulator, last-value observer), one 100 us step at a time.
+    Same scheme, same inputs, same communication points: agreement to 1e-9 of each signal.
+    Smooth track: libcosimpy 0.0.6 has no setter for Enumeration variables (its
+    integer_initial_value refuses track.source), so the track source stays at its start value."""
+    scenario = Scenario(initial_offset=0.5e-3)
+    count = 500
+    ours = run_fmpy(fmu_path, scenario, [100 * US] * count)
+    theirs = run_libcosim(fmu_path, scenario, 100 * US, count)
+    report = {}
+    for name in ("bogie.z", "supportForce.z", "wheelRailForce", "outerRing.acceleration.z",
+                 "innerRing.displacement.z", "distance"):
+        scale = np.max(np.abs(ours[name]))
+        report[name] = float(np.max(np.abs(ours[name] - theirs[name])) / scale)
+    print("max |fmpy - libcosim| / max |signal|:", {k: f"{v:.3g}" for k, v in report.items()})
+    assert all(v <= 1e-9 for v in report.values()), report
+
+
+def _rms_run(args):
+    from fmpy import simulate_fmu
+
+    fmu_path, track, defect = args
+    start = {"supportStiffness": 1.0e6, "supportDamping": 1.0e4, "track.source": track}
+    if defect:
+        start.update({"outerRaceDefect.width": 3.132e-3, "outerRaceDefect.angularPosition": math.pi / 2})
+    r = simulate_fmu(str(fmu_path), stop_time=0.2, output_interval=1e-5, start_values=start,
+                     output=["outerRing.acceleration.z"], validate=False)
+    keep = r["time"] >= 0.05
+    return float(np.sqrt(np.mean(r["outerRing.acceleration.z"][keep] ** 2)))
+
+
+def test_track_irregularity_raises_the_vibration(fmu_path):
+    """RMS of outerRing.acceleration.z (0.05-0.2 s, 10 us samples) with the FMU alone on a
+    primary-suspension-like support (1e6 N/m, 1e4 N s/m, frame at rest): germanLowDisturbance
+    must exceed a smooth track, for a healthy bearing and for an outer-race defect."""
+    # spawn, not fork: libcosim's threads in this process could leave a forked child deadlocked.
+    cases = [(fmu_path, track, defect) for defect in (False, True) for track in (1, 2)]
+    with ProcessPoolExecutor(max_workers=2, mp_context=multiprocessing.get_context("spawn")) as pool:
+        rms = list(pool.map(_rms_run, cases))
+    healthy_smooth, healthy_track, outer_smooth, outer_track = rms
+    print(f"RMS a_z: healthy {healthy_smooth:.4g} -> {healthy_track:.4g} m/s2 with track; "
+          f"outer defect {outer_smooth:.4g} -> {outer_track:.4g} m/s2")
+    assert healthy_track > healthy_smooth
+    assert outer_track > outer_smooth
