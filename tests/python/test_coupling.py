@@ -192,26 +192,46 @@ def test_libcosim_runs_the_same_coupling(fmu_path):
 def _rms_run(args):
     from fmpy import simulate_fmu
 
-    fmu_path, track, defect = args
-    start = {"supportStiffness": 1.0e6, "supportDamping": 1.0e4, "track.source": track}
+    fmu_path, support, track, defect = args
+    start = {"track.source": track}
+    if support == "primary":
+        start.update({"supportStiffness": 1.0e6, "supportDamping": 1.0e4})
     if defect:
         start.update({"outerRaceDefect.width": 3.132e-3, "outerRaceDefect.angularPosition": math.pi / 2})
-    r = simulate_fmu(str(fmu_path), stop_time=0.2, output_interval=1e-5, start_values=start,
-                     output=["outerRing.acceleration.z"], validate=False)
+    r = simulate_fmu(str(fmu_path), stop_time=0.3, output_interval=1e-5, start_values=start,
+                     output=["outerRing.acceleration.z", "wheelRailForce", "wheelRailContactLost"],
+                     validate=False)
     keep = r["time"] >= 0.05
-    return float(np.sqrt(np.mean(r["outerRing.acceleration.z"][keep] ** 2)))
+    rms = float(np.sqrt(np.mean(r["outerRing.acceleration.z"][keep] ** 2)))
+    return rms, float(np.max(r["wheelRailForce"])), bool(np.any(r["wheelRailContactLost"]))
 
 
 def test_track_irregularity_raises_the_vibration(fmu_path):
-    """RMS of outerRing.acceleration.z (0.05-0.2 s, 10 us samples) with the FMU alone on a
-    primary-suspension-like support (1e6 N/m, 1e4 N s/m, frame at rest): germanLowDisturbance
-    must exceed a smooth track, for a healthy bearing and for an outer-race defect."""
+    """RMS of outerRing.acceleration.z (0.05-0.3 s, 10 us samples), FMU alone, frame at rest,
+    smooth track vs germanLowDisturbance, healthy bearing and outer-race defect.
+
+    On the paper's rigid support (Table 1, 2.5e9 N/m) the track raises the RMS strongly for both,
+    as the paper's Fig. 15 shows - but by lifting the wheel off the rail and hammering it back
+    with forces of many times P0 (MODEL.md §5): that is where the paper's strong coupling comes
+    from. On a primary-suspension-like support (1e6 N/m, 1e4 N s/m) the wheel stays on the rail;
+    the track still raises the healthy bearing's RMS by more than 10x, but an outer-race defect's
+    RMS (~500 m/s2, set by the defect impacts) changes by less than its own run-to-run
+    variability (measured over 0.1 s windows: +-10 %): the coupling is weak."""
+    cases = [(fmu_path, support, track, defect)
+             for support in ("table1", "primary") for defect in (False, True) for track in (1, 2)]
     # spawn, not fork: libcosim's threads in this process could leave a forked child deadlocked.
-    cases = [(fmu_path, track, defect) for defect in (False, True) for track in (1, 2)]
     with ProcessPoolExecutor(max_workers=2, mp_context=multiprocessing.get_context("spawn")) as pool:
-        rms = list(pool.map(_rms_run, cases))
-    healthy_smooth, healthy_track, outer_smooth, outer_track = rms
-    print(f"RMS a_z: healthy {healthy_smooth:.4g} -> {healthy_track:.4g} m/s2 with track; "
-          f"outer defect {outer_smooth:.4g} -> {outer_track:.4g} m/s2")
-    assert healthy_track > healthy_smooth
-    assert outer_track > outer_smooth
+        runs = dict(zip([c[1:] for c in cases], pool.map(_rms_run, cases)))
+    for key, (rms, p_max, lost) in runs.items():
+        print(f"{key}: RMS {rms:.4g} m/s2, max P {p_max:.4g} N, contact lost {lost}")
+    p0 = 29975.0
+    for defect in (False, True):
+        smooth, rough = runs[("table1", 1, defect)], runs[("table1", 2, defect)]
+        assert rough[0] > 1.3 * smooth[0], defect
+        assert rough[2] and rough[1] > 10 * p0 and not smooth[2], defect
+    smooth, rough = runs[("primary", 1, False)], runs[("primary", 2, False)]
+    assert rough[0] > 10 * smooth[0]
+    assert not rough[2]
+    smooth, rough = runs[("primary", 1, True)], runs[("primary", 2, True)]
+    assert abs(rough[0] / smooth[0] - 1) < 0.2
+    assert not rough[2]
