@@ -21,9 +21,9 @@ FMU := target/fmu/AxleBoxBearing.fmu
 
 venv: $(VENV_STAMP)
 
-$(VENV_STAMP): requirements.txt
+$(VENV_STAMP): requirements.txt constraints.txt
 	test -x $(VENV_PYTHON) || $(PYTHON) -m venv $(VENV)
-	$(VENV_PYTHON) -m pip install --disable-pip-version-check --quiet -r requirements.txt
+	$(VENV_PYTHON) -m pip install --disable-pip-version-check --quiet -r requirements.txt -c constraints.txt
 	touch $@
 
 # Always delegated to cargo, which knows when nothing changed.
