@@ -1,0 +1,1423 @@
+//! Hardening, part 1: every fmi2 function in every lifecycle state (against the table written
+//! out independently here), NULL instances and NULL arrays, unknown and wrongly typed value
+//! references, fixed parameters after initialization, refused inputs, every parameter rule,
+//! doStep and fmi2SetupExperiment edge cases, what the divergence test in Python does not
+//! check, and freeing in every state. Called through the exported `extern "C"` functions.
+
+mod common;
+
+use std::ffi::{CStr, c_char};
+
+use axle_box_bearing::fmi2::exports_unsafe::*;
+use axle_box_bearing::fmi2::types::*;
+use axle_box_bearing::interface::{Causality, VARIABLES, ValueType, Variability};
+use common::*;
+
+/// The lifecycle states a test can reach (StepInProgress, StepCanceled and Fatal are never
+/// entered by this FMU).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+}
+
+const STATES: [State; 6] = [
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepComplete,
+    State::StepFailed,
+    State::Terminated,
+    State::Error,
+];
+
+/// A fresh instance in `state`.
+fn instance_in(state: State) -> Fmu {
+    let fmu = Fmu::new();
+    match state {
+        State::Instantiated => {}
+        State::InitializationMode => {
+            fmu.setup(Some(1.0));
+            fmu.enter();
+        }
+        State::StepComplete => fmu.initialize(),
+        State::StepFailed => {
+            fmu.initialize();
+            // The frame jumps by 50 mm under the rigid default support: the step diverges.
+            assert_eq!(fmu.set_real("frameDisplacement.z", 0.05), OK);
+            let status = fmu.step(0.0, 1e-3);
+            assert_eq!(status, DISCARD, "{}", fmu.last_message());
+        }
+        State::Terminated => {
+            fmu.initialize();
+            assert_eq!(unsafe { fmi2Terminate(fmu.c) }, OK);
+        }
+        State::Error => {
+            fmu.initialize();
+            let mut value = 0.0;
+            let status = unsafe { fmi2GetReal(fmu.c, &77_777, 1, &mut value) };
+            assert_eq!(status, ERROR);
+        }
+    }
+    fmu
+}
+
+/// The functions that take an instance, as this test calls them (valid arguments).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Call {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFmuState,
+    SetFmuState,
+    FreeFmuState,
+    SerializedFmuStateSize,
+    SerializeFmuState,
+    DeSerializeFmuState,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
+}
+
+const CALLS: [Call; 30] = {
+    use Call::*;
+    [
+        SetDebugLogging,
+        SetupExperiment,
+        EnterInitializationMode,
+        ExitInitializationMode,
+        Terminate,
+        Reset,
+        GetReal,
+        GetInteger,
+        GetBoolean,
+        GetString,
+        SetReal,
+        SetInteger,
+        SetBoolean,
+        SetString,
+        GetFmuState,
+        SetFmuState,
+        FreeFmuState,
+        SerializedFmuStateSize,
+        SerializeFmuState,
+        DeSerializeFmuState,
+        GetDirectionalDerivative,
+        SetRealInputDerivatives,
+        GetRealOutputDerivatives,
+        DoStep,
+        CancelStep,
+        GetStatus,
+        GetRealStatus,
+        GetIntegerStatus,
+        GetBooleanStatus,
+        GetStringStatus,
+    ]
+};
+
+impl Call {
+    fn c_name(self) -> String {
+        let debug = format!("{self:?}");
+        format!("fmi2{}", debug.replace("FmuState", "FMUstate"))
+    }
+
+    /// The table of FMI 2.0 §4.2.4 with this FMU's refusal policy (module doc of
+    /// `src/fmi2/instance.rs`), written out here independently of `state_machine.rs`.
+    fn allowed_in(self, state: State) -> bool {
+        use Call::*;
+        use State as S;
+        match self {
+            SetDebugLogging | Reset => true,
+            SetupExperiment | EnterInitializationMode => state == S::Instantiated,
+            ExitInitializationMode => state == S::InitializationMode,
+            Terminate => matches!(state, S::StepComplete | S::StepFailed | S::Error),
+            GetReal | GetInteger | GetBoolean | GetString => state != S::Instantiated,
+            SetReal | SetInteger | SetBoolean | SetString => matches!(
+                state,
+                S::Instantiated | S::InitializationMode | S::StepComplete
+            ),
+            // A state cannot be taken from a failed instance; states saved before can be
+            // restored, freed and (de)serialized in every state.
+            GetFmuState => state != S::Error,
+            SetFmuState
+            | FreeFmuState
+            | SerializedFmuStateSize
+            | SerializeFmuState
+            | DeSerializeFmuState => true,
+            // Unsupported: they pass the state check everywhere and refuse on their own.
+            GetDirectionalDerivative
+            | SetRealInputDerivatives
+            | GetRealOutputDerivatives
+            | CancelStep => true,
+            DoStep => state == S::StepComplete,
+            GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => {
+                matches!(state, S::StepComplete | S::StepFailed | S::Terminated)
+            }
+        }
+    }
+
+    /// Refused with fmi2Error even where allowed (not supported, or no such status).
+    fn refuses_on_its_own(self) -> bool {
+        use Call::*;
+        matches!(
+            self,
+            GetDirectionalDerivative
+                | SetRealInputDerivatives
+                | GetRealOutputDerivatives
+                | CancelStep
+                | GetStatus
+                | GetIntegerStatus
+                | GetStringStatus
+        )
+    }
+
+    /// Calls the function on `fmu` with valid arguments. `good` is an FMU state of another
+    /// instance (StepComplete at t = 0) and `blob` its serialized form; `spare` lends a state
+    /// to free.
+    fn call(self, fmu: &Fmu, good: Fmi2FmuState, blob: &[u8], spare: &Fmu) -> Fmi2Status {
+        use Call::*;
+        let c = fmu.c;
+        unsafe {
+            match self {
+                SetDebugLogging => fmi2SetDebugLogging(c, FMI2_TRUE, 0, std::ptr::null()),
+                SetupExperiment => fmi2SetupExperiment(c, FMI2_FALSE, 0.0, 0.0, FMI2_TRUE, 1.0),
+                EnterInitializationMode => fmi2EnterInitializationMode(c),
+                ExitInitializationMode => fmi2ExitInitializationMode(c),
+                Terminate => fmi2Terminate(c),
+                Reset => fmi2Reset(c),
+                GetReal => {
+                    let mut value = f64::NAN;
+                    let status = fmi2GetReal(c, &vr("shaftSpeed"), 1, &mut value);
+                    if status == OK {
+                        assert!(value.is_finite());
+                    }
+                    status
+                }
+                GetInteger => {
+                    let mut value = 0;
+                    fmi2GetInteger(c, &vr("rollerCount"), 1, &mut value)
+                }
+                GetBoolean => {
+                    let mut value = 0;
+                    fmi2GetBoolean(c, &vr("wheelRailContactLost"), 1, &mut value)
+                }
+                GetString => fmi2GetString(c, std::ptr::null(), 0, std::ptr::null_mut()),
+                SetReal => fmi2SetReal(c, &vr("shaftSpeed"), 1, &100.0),
+                // No Integer or Boolean input exists: an empty set passes the state check only.
+                SetInteger => fmi2SetInteger(c, std::ptr::null(), 0, std::ptr::null()),
+                SetBoolean => fmi2SetBoolean(c, std::ptr::null(), 0, std::ptr::null()),
+                SetString => fmi2SetString(c, std::ptr::null(), 0, std::ptr::null()),
+                GetFmuState => {
+                    let mut state: Fmi2FmuState = std::ptr::null_mut();
+                    let status = fmi2GetFMUstate(c, &mut state);
+                    assert_eq!(state.is_null(), status != OK);
+                    if !state.is_null() {
+                        spare.free_state(state);
+                    }
+                    status
+                }
+                SetFmuState => fmi2SetFMUstate(c, good),
+                FreeFmuState => {
+                    let mut state = spare.get_state();
+                    let status = fmi2FreeFMUstate(c, &mut state);
+                    if state.is_null() {
+                        assert_eq!(status, OK);
+                    } else {
+                        spare.free_state(state);
+                    }
+                    status
+                }
+                SerializedFmuStateSize => {
+                    let mut size = 0;
+                    let status = fmi2SerializedFMUstateSize(c, good, &mut size);
+                    if status == OK {
+                        assert_eq!(size, blob.len());
+                    }
+                    status
+                }
+                SerializeFmuState => {
+                    let mut bytes = vec![0u8; blob.len()];
+                    let status =
+                        fmi2SerializeFMUstate(c, good, bytes.as_mut_ptr().cast(), bytes.len());
+                    if status == OK {
+                        assert_eq!(bytes, blob);
+                    }
+                    status
+                }
+                DeSerializeFmuState => {
+                    let mut state: Fmi2FmuState = std::ptr::null_mut();
+                    let status =
+                        fmi2DeSerializeFMUstate(c, blob.as_ptr().cast(), blob.len(), &mut state);
+                    assert_eq!(state.is_null(), status != OK);
+                    if !state.is_null() {
+                        spare.free_state(state);
+                    }
+                    status
+                }
+                GetDirectionalDerivative => fmi2GetDirectionalDerivative(
+                    c,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null(),
+                    std::ptr::null_mut(),
+                ),
+                SetRealInputDerivatives => fmi2SetRealInputDerivatives(
+                    c,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null(),
+                    std::ptr::null(),
+                ),
+                GetRealOutputDerivatives => fmi2GetRealOutputDerivatives(
+                    c,
+                    std::ptr::null(),
+                    0,
+                    std::ptr::null(),
+                    std::ptr::null_mut(),
+                ),
+                DoStep => fmi2DoStep(c, 0.0, 1e-5, FMI2_TRUE),
+                CancelStep => fmi2CancelStep(c),
+                GetStatus => {
+                    let mut value = Fmi2Status::Ok;
+                    fmi2GetStatus(c, FMI2_DO_STEP_STATUS, &mut value)
+                }
+                GetRealStatus => {
+                    let mut value = f64::NAN;
+                    let status = fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut value);
+                    assert_eq!(value.is_nan(), status != OK, "written only on success");
+                    status
+                }
+                GetIntegerStatus => {
+                    let mut value = 0;
+                    fmi2GetIntegerStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut value)
+                }
+                GetBooleanStatus => {
+                    let mut value = -1;
+                    let status = fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut value);
+                    assert_eq!(value == -1, status != OK, "written only on success");
+                    status
+                }
+                GetStringStatus => {
+                    let mut value: Fmi2String = std::ptr::null();
+                    fmi2GetStringStatus(c, FMI2_PENDING_STATUS, &mut value)
+                }
+            }
+        }
+    }
+
+    /// The same function with a NULL instance.
+    fn call_null(self) -> Fmi2Status {
+        let probe = Fmu::new();
+        let saved = probe.get_state();
+        let blob = probe.serialize(saved);
+        let null = Fmu {
+            c: std::ptr::null_mut(),
+            sink: Box::new(Sink {
+                keep: true,
+                records: Default::default(),
+                count: Default::default(),
+            }),
+        };
+        let status = self.call(&null, saved, &blob, &probe);
+        std::mem::forget(null); // nothing to free (fmi2FreeInstance(NULL) is checked elsewhere)
+        probe.free_state(saved);
+        status
+    }
+}
+
+#[test]
+fn call_names_match_the_exports() {
+    // A typo in Call::c_name would make the matrix below look for the wrong log line.
+    assert_eq!(Call::GetFmuState.c_name(), "fmi2GetFMUstate");
+    assert_eq!(
+        Call::DeSerializeFmuState.c_name(),
+        "fmi2DeSerializeFMUstate"
+    );
+    assert_eq!(Call::DoStep.c_name(), "fmi2DoStep");
+    unsafe {
+        assert_eq!(
+            CStr::from_ptr(fmi2GetTypesPlatform()).to_str(),
+            Ok("default")
+        );
+        assert_eq!(CStr::from_ptr(fmi2GetVersion()).to_str(), Ok("2.0"));
+    }
+}
+
+/// 30 functions × 6 states: allowed calls succeed (or refuse on their own, never as an
+/// illegal call sequence), forbidden ones return fmi2Error with one log line "illegal call
+/// sequence: <function> not allowed in state <state>" and leave the instance in state Error.
+#[test]
+fn every_function_in_every_state_follows_the_table() {
+    let donor = Fmu::initialized();
+    let good = donor.get_state();
+    let blob = donor.serialize(good);
+    let mut cases = 0;
+    for state in STATES {
+        for call in CALLS {
+            let fmu = instance_in(state);
+            let before = fmu.log_len();
+            let status = call.call(&fmu, good, &blob, &donor);
+            let lines = fmu.messages_since(before);
+            let name = call.c_name();
+            let what = format!("{name} in {state:?}: {status:?} {lines:?}");
+            let illegal = format!("illegal call sequence: {name} not allowed in state {state:?}");
+            if call.allowed_in(state) {
+                assert!(
+                    !lines.iter().any(|m| m.contains("illegal call sequence")),
+                    "allowed: {what}"
+                );
+                if call.refuses_on_its_own() {
+                    fmu.assert_refused(status, &[&name]);
+                } else {
+                    assert_eq!(status, OK, "{what}");
+                }
+            } else {
+                fmu.assert_refused(status, &[&illegal]);
+                assert_eq!(lines.len(), 1, "one log line: {what}");
+                fmu.assert_in_error_state();
+            }
+            cases += 1;
+        }
+    }
+    assert_eq!(cases, 180);
+    donor.free_state(good);
+}
+
+/// Every function with a NULL instance returns fmi2Error (and writes no output); the
+/// instance-free functions do not crash.
+#[test]
+fn null_instance_is_an_error_for_every_function() {
+    for call in CALLS {
+        assert_eq!(call.call_null(), ERROR, "{}", call.c_name());
+    }
+    unsafe { fmi2FreeInstance(std::ptr::null_mut()) };
+}
+
+fn c_name_list(names: &[&CStr]) -> Vec<*const c_char> {
+    names.iter().map(|n| n.as_ptr()).collect()
+}
+
+/// NULL arrays: with a count of 0 every array function is OK and leaves the instance usable;
+/// with a count > 0 (or a NULL out-pointer) it is an Error naming the function and NULL.
+#[test]
+fn null_arrays_with_zero_and_nonzero_counts() {
+    let fmu = Fmu::initialized();
+    let healthy = fmu.get_state();
+    let null_u32 = std::ptr::null::<u32>();
+    let reference = vr("shaftSpeed");
+    let integer_reference = vr("rollerCount");
+    let boolean_reference = vr("wheelRailContactLost");
+    unsafe {
+        let zero_count: [(&str, Fmi2Status); 9] = [
+            (
+                "fmi2GetReal",
+                fmi2GetReal(fmu.c, null_u32, 0, std::ptr::null_mut()),
+            ),
+            (
+                "fmi2GetInteger",
+                fmi2GetInteger(fmu.c, null_u32, 0, std::ptr::null_mut()),
+            ),
+            (
+                "fmi2GetBoolean",
+                fmi2GetBoolean(fmu.c, null_u32, 0, std::ptr::null_mut()),
+            ),
+            (
+                "fmi2GetString",
+                fmi2GetString(fmu.c, null_u32, 0, std::ptr::null_mut()),
+            ),
+            (
+                "fmi2SetReal",
+                fmi2SetReal(fmu.c, null_u32, 0, std::ptr::null()),
+            ),
+            (
+                "fmi2SetInteger",
+                fmi2SetInteger(fmu.c, null_u32, 0, std::ptr::null()),
+            ),
+            (
+                "fmi2SetBoolean",
+                fmi2SetBoolean(fmu.c, null_u32, 0, std::ptr::null()),
+            ),
+            (
+                "fmi2SetString",
+                fmi2SetString(fmu.c, null_u32, 0, std::ptr::null()),
+            ),
+            (
+                "fmi2SetDebugLogging",
+                fmi2SetDebugLogging(fmu.c, FMI2_TRUE, 0, std::ptr::null()),
+            ),
+        ];
+        for (name, status) in zero_count {
+            assert_eq!(status, OK, "{name}: {}", fmu.last_message());
+        }
+    }
+    assert_eq!(fmu.step(0.0, 1e-5), OK, "usable after the empty calls");
+
+    let time = 1e-5;
+    type Case<'a> = (&'a str, Box<dyn Fn() -> Fmi2Status + 'a>);
+    let c = fmu.c;
+    let state_for_size = fmu.get_state();
+    let cases: Vec<Case> = unsafe {
+        vec![
+            (
+                "fmi2GetReal",
+                Box::new(|| fmi2GetReal(c, null_u32, 1, &mut 0.0)),
+            ),
+            (
+                "fmi2GetReal",
+                Box::new(|| fmi2GetReal(c, &reference, 1, std::ptr::null_mut())),
+            ),
+            (
+                "fmi2GetInteger",
+                Box::new(|| fmi2GetInteger(c, null_u32, 1, &mut 0)),
+            ),
+            (
+                "fmi2GetInteger",
+                Box::new(|| fmi2GetInteger(c, &integer_reference, 1, std::ptr::null_mut())),
+            ),
+            (
+                "fmi2GetBoolean",
+                Box::new(|| fmi2GetBoolean(c, null_u32, 1, &mut 0)),
+            ),
+            (
+                "fmi2GetBoolean",
+                Box::new(|| fmi2GetBoolean(c, &boolean_reference, 1, std::ptr::null_mut())),
+            ),
+            (
+                "fmi2GetString",
+                Box::new(|| fmi2GetString(c, null_u32, 1, &mut std::ptr::null())),
+            ),
+            (
+                "fmi2GetString",
+                Box::new(|| fmi2GetString(c, &reference, 1, std::ptr::null_mut())),
+            ),
+            (
+                "fmi2SetReal",
+                Box::new(|| fmi2SetReal(c, null_u32, 1, &1.0)),
+            ),
+            (
+                "fmi2SetReal",
+                Box::new(|| fmi2SetReal(c, &reference, 1, std::ptr::null())),
+            ),
+            (
+                "fmi2SetInteger",
+                Box::new(|| fmi2SetInteger(c, null_u32, 1, &1)),
+            ),
+            (
+                "fmi2SetInteger",
+                Box::new(|| fmi2SetInteger(c, &integer_reference, 1, std::ptr::null())),
+            ),
+            (
+                "fmi2SetBoolean",
+                Box::new(|| fmi2SetBoolean(c, null_u32, 1, &1)),
+            ),
+            (
+                "fmi2SetBoolean",
+                Box::new(|| fmi2SetBoolean(c, &boolean_reference, 1, std::ptr::null())),
+            ),
+            (
+                "fmi2SetString",
+                Box::new(|| fmi2SetString(c, null_u32, 1, &c"x".as_ptr())),
+            ),
+            (
+                "fmi2SetString",
+                Box::new(|| fmi2SetString(c, &reference, 1, std::ptr::null())),
+            ),
+            (
+                "fmi2SetDebugLogging",
+                Box::new(|| fmi2SetDebugLogging(c, FMI2_TRUE, 2, std::ptr::null())),
+            ),
+            (
+                "fmi2SetDebugLogging",
+                Box::new(|| {
+                    let names = [c"logEvents".as_ptr(), std::ptr::null()];
+                    fmi2SetDebugLogging(c, FMI2_TRUE, 2, names.as_ptr())
+                }),
+            ),
+            (
+                "fmi2GetFMUstate",
+                Box::new(|| fmi2GetFMUstate(c, std::ptr::null_mut())),
+            ),
+            (
+                "fmi2SetFMUstate",
+                Box::new(|| fmi2SetFMUstate(c, std::ptr::null_mut())),
+            ),
+            (
+                "fmi2SerializedFMUstateSize",
+                Box::new(|| fmi2SerializedFMUstateSize(c, state_for_size, std::ptr::null_mut())),
+            ),
+            (
+                "fmi2SerializeFMUstate",
+                Box::new(|| fmi2SerializeFMUstate(c, state_for_size, std::ptr::null_mut(), 16)),
+            ),
+            (
+                "fmi2SerializeFMUstate",
+                Box::new(|| {
+                    fmi2SerializeFMUstate(c, std::ptr::null_mut(), std::ptr::null_mut(), 0)
+                }),
+            ),
+            (
+                "fmi2DeSerializeFMUstate",
+                Box::new(|| {
+                    let mut state: Fmi2FmuState = std::ptr::null_mut();
+                    fmi2DeSerializeFMUstate(c, std::ptr::null(), 16, &mut state)
+                }),
+            ),
+            (
+                "fmi2DeSerializeFMUstate",
+                Box::new(|| fmi2DeSerializeFMUstate(c, c"x".as_ptr(), 1, std::ptr::null_mut())),
+            ),
+            (
+                "fmi2GetStatus",
+                Box::new(|| fmi2GetStatus(c, FMI2_DO_STEP_STATUS, std::ptr::null_mut())),
+            ),
+            (
+                "fmi2GetRealStatus",
+                Box::new(|| fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, std::ptr::null_mut())),
+            ),
+            (
+                "fmi2GetIntegerStatus",
+                Box::new(|| fmi2GetIntegerStatus(c, 0, std::ptr::null_mut())),
+            ),
+            (
+                "fmi2GetBooleanStatus",
+                Box::new(|| fmi2GetBooleanStatus(c, FMI2_TERMINATED, std::ptr::null_mut())),
+            ),
+        ]
+    };
+    for (name, call) in &cases {
+        fmu.set_state(healthy);
+        assert_eq!(fmu.step(0.0, time), OK);
+        let status = call();
+        fmu.assert_refused(status, &[name]);
+        let message = fmu.last_message();
+        assert!(
+            message.contains("NULL") || message.contains("null"),
+            "{name}: {message}"
+        );
+        fmu.assert_in_error_state();
+    }
+    // A serialization buffer that is too small is refused as well.
+    fmu.set_state(healthy);
+    let mut small = [0u8; 8];
+    let status =
+        unsafe { fmi2SerializeFMUstate(fmu.c, state_for_size, small.as_mut_ptr().cast(), 8) };
+    fmu.assert_refused(status, &["fmi2SerializeFMUstate", "smaller"]);
+    // fmi2FreeFMUstate with NULL, or with a pointer to NULL, does nothing.
+    let mut empty: Fmi2FmuState = std::ptr::null_mut();
+    unsafe {
+        assert_eq!(fmi2FreeFMUstate(fmu.c, std::ptr::null_mut()), OK);
+        assert_eq!(fmi2FreeFMUstate(fmu.c, &mut empty), OK);
+    }
+    // The category list names: one unknown among known ones changes nothing.
+    fmu.set_state(healthy);
+    let names = c_name_list(&[c"logEvents", c"logBogus"]);
+    let status = unsafe { fmi2SetDebugLogging(fmu.c, FMI2_FALSE, 2, names.as_ptr()) };
+    fmu.assert_refused(status, &["logBogus"]);
+    fmu.free_state(state_for_size);
+    fmu.free_state(healthy);
+    assert_eq!(cases.len(), 29);
+}
+
+/// Unknown value references and value references of another type, for every setter and
+/// getter: an Error naming the reference (and the variable), nothing changed; fmi2Set* is all
+/// or nothing.
+#[test]
+fn unknown_and_wrongly_typed_value_references() {
+    let fmu = Fmu::initialized();
+    let healthy = fmu.get_state();
+    let before = fmu.reals();
+    // Each from a healthy instance (a refusal puts the instance in state Error).
+    type Case = (
+        &'static str,
+        fn(&Fmu) -> Fmi2Status,
+        &'static [&'static str],
+    );
+    let one_by_one: [Case; 12] = [
+        (
+            "set integer unknown",
+            |f| unsafe { fmi2SetInteger(f.c, &999_999, 1, &1) },
+            &["fmi2SetInteger", "unknown value reference 999999"],
+        ),
+        (
+            "set boolean unknown",
+            |f| unsafe { fmi2SetBoolean(f.c, &999_999, 1, &1) },
+            &["fmi2SetBoolean", "unknown value reference 999999"],
+        ),
+        (
+            "set string unknown",
+            |f| unsafe { fmi2SetString(f.c, &999_999, 1, &c"t".as_ptr()) },
+            &["fmi2SetString", "unknown value reference 999999"],
+        ),
+        (
+            "get integer unknown",
+            |f| unsafe { fmi2GetInteger(f.c, &999_999, 1, &mut 0) },
+            &["fmi2GetInteger", "unknown value reference 999999"],
+        ),
+        (
+            "get boolean unknown",
+            |f| unsafe { fmi2GetBoolean(f.c, &999_999, 1, &mut 0) },
+            &["fmi2GetBoolean", "unknown value reference 999999"],
+        ),
+        (
+            "get string unknown",
+            |f| unsafe { fmi2GetString(f.c, &999_999, 1, &mut std::ptr::null()) },
+            &["fmi2GetString", "unknown value reference 999999"],
+        ),
+        (
+            "set real on integer",
+            |f| unsafe { fmi2SetReal(f.c, &vr("rollerCount"), 1, &17.0) },
+            &["fmi2SetReal", "rollerCount", "is Integer, not Real"],
+        ),
+        (
+            "set integer on real",
+            |f| unsafe { fmi2SetInteger(f.c, &vr("shaftSpeed"), 1, &100) },
+            &["fmi2SetInteger", "shaftSpeed", "is Real, not Integer"],
+        ),
+        (
+            "set boolean on real",
+            |f| unsafe { fmi2SetBoolean(f.c, &vr("shaftSpeed"), 1, &1) },
+            &["fmi2SetBoolean", "shaftSpeed", "is Real, not Boolean"],
+        ),
+        (
+            "set string on real",
+            |f| unsafe { fmi2SetString(f.c, &vr("shaftSpeed"), 1, &c"t".as_ptr()) },
+            &["fmi2SetString", "shaftSpeed", "is Real, not String"],
+        ),
+        (
+            "set real valid + unknown",
+            |f| unsafe {
+                fmi2SetReal(
+                    f.c,
+                    [vr("shaftSpeed"), 999_999].as_ptr(),
+                    2,
+                    [100.0, 1.0].as_ptr(),
+                )
+            },
+            &["fmi2SetReal", "unknown value reference 999999"],
+        ),
+        (
+            "set real valid + integer",
+            |f| unsafe {
+                fmi2SetReal(
+                    f.c,
+                    [vr("carBodyLoad"), vr("rollerCount")].as_ptr(),
+                    2,
+                    [1.0, 1.0].as_ptr(),
+                )
+            },
+            &["fmi2SetReal", "rollerCount"],
+        ),
+    ];
+    for (what, call, parts) in one_by_one {
+        fmu.set_state(healthy);
+        let status = call(&fmu);
+        fmu.assert_refused(status, parts);
+        assert_eq!(fmu.reals(), before, "{what}: nothing changed");
+        fmu.assert_in_error_state();
+    }
+    // All or nothing for a refused input too: the valid carBodyLoad before it is not kept.
+    fmu.set_state(healthy);
+    let status = unsafe {
+        fmi2SetReal(
+            fmu.c,
+            [vr("carBodyLoad"), vr("shaftSpeed")].as_ptr(),
+            2,
+            [30_000.0, f64::NAN].as_ptr(),
+        )
+    };
+    assert_eq!(status, DISCARD, "{}", fmu.last_message());
+    assert_eq!(fmu.reals(), before);
+    assert_eq!(
+        fmu.step(0.0, 1e-5),
+        OK,
+        "a Discard does not poison the instance"
+    );
+    fmu.free_state(healthy);
+}
+
+/// Every fixed parameter (from the generated table), set to its own current value after
+/// initialization: Error naming it, every Real unchanged; in StepFailed and Terminated it is an
+/// illegal call sequence. Calculated parameters and outputs are never settable.
+#[test]
+fn every_fixed_parameter_is_refused_after_initialization() {
+    let fmu = Fmu::initialized();
+    assert_eq!(fmu.step(0.0, 1e-5), OK);
+    let healthy = fmu.get_state();
+    let before = fmu.reals();
+    let mut checked = 0;
+    for info in VARIABLES {
+        let r = info.value_reference;
+        let settable_kind = match (info.causality, info.variability) {
+            (Causality::Parameter, Variability::Fixed) => "fixed parameter",
+            (Causality::Parameter, _) => panic!(
+                "{}: a tunable parameter appeared: extend this test",
+                info.name
+            ),
+            (Causality::Input, _) => continue,
+            _ => "cannot be set",
+        };
+        fmu.set_state(healthy);
+        let status = unsafe {
+            match info.value_type {
+                ValueType::Real => {
+                    let mut x = 0.0;
+                    assert_eq!(fmi2GetReal(fmu.c, &r, 1, &mut x), OK);
+                    fmi2SetReal(fmu.c, &r, 1, &x)
+                }
+                ValueType::Integer => {
+                    let mut n = 0;
+                    assert_eq!(fmi2GetInteger(fmu.c, &r, 1, &mut n), OK);
+                    fmi2SetInteger(fmu.c, &r, 1, &n)
+                }
+                ValueType::Boolean => {
+                    let mut b = 0;
+                    assert_eq!(fmi2GetBoolean(fmu.c, &r, 1, &mut b), OK);
+                    fmi2SetBoolean(fmu.c, &r, 1, &b)
+                }
+                ValueType::String => continue,
+            }
+        };
+        fmu.assert_refused(status, &[info.name, settable_kind]);
+        assert_eq!(fmu.reals(), before, "{}", info.name);
+        fmu.assert_in_error_state();
+        checked += 1;
+    }
+    assert!(checked > 150, "{checked}");
+    // After a failed step and after fmi2Terminate the table refuses any set.
+    for state in [State::StepFailed, State::Terminated] {
+        let fmu = instance_in(state);
+        let status = fmu.set_real("rollerMass", 0.2);
+        fmu.assert_refused(
+            status,
+            &[&format!("fmi2SetReal not allowed in state {state:?}")],
+        );
+        assert_eq!(fmu.real("rollerMass"), 0.2);
+    }
+    fmu.free_state(healthy);
+}
+
+/// Non-finite and out-of-range inputs, in each state where inputs can be set: fmi2Discard, a
+/// Discard log line naming the input, its value and the rule, the old value kept, the instance
+/// not poisoned. The limits themselves are accepted.
+#[test]
+fn refused_inputs_are_discarded_and_the_old_value_kept() {
+    let inf = f64::INFINITY;
+    let nan = f64::NAN;
+    let refused: &[(&str, f64, &str)] = &[
+        ("shaftSpeed", 1500.001, "at most 1500"),
+        ("shaftSpeed", -1500.001, "at most 1500"),
+        ("carBodyLoad", -1.0, "must lie in [0, 1000000]"),
+        ("carBodyLoad", 1.0e6 + 1.0, "must lie in [0, 1000000]"),
+        ("frameDisplacement.y", 0.1001, "at most 0.1"),
+        ("frameDisplacement.y", -0.1001, "at most 0.1"),
+        ("frameDisplacement.z", 0.1001, "at most 0.1"),
+        ("frameDisplacement.z", -0.1001, "at most 0.1"),
+        ("frameVelocity.y", 10.01, "at most 10"),
+        ("frameVelocity.z", -10.01, "at most 10"),
+        ("trackIrregularity", 0.1001, "at most 0.1"),
+        ("trackIrregularity", -0.1001, "at most 0.1"),
+        ("wheelRailForce.input", -1e-9, "must lie in [0, 10000000]"),
+        (
+            "wheelRailForce.input",
+            1.0e7 + 1.0,
+            "must lie in [0, 10000000]",
+        ),
+    ];
+    let inputs: Vec<&str> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.name)
+        .collect();
+    assert_eq!(inputs.len(), 8);
+    let mut all: Vec<(&str, f64, &str)> = refused.to_vec();
+    for &name in &inputs {
+        for value in [nan, inf, -inf] {
+            all.push((name, value, "must be finite"));
+        }
+    }
+    let accepted: &[(&str, f64)] = &[
+        ("shaftSpeed", 1500.0),
+        ("shaftSpeed", -1500.0),
+        ("carBodyLoad", 0.0),
+        ("carBodyLoad", 1.0e6),
+        ("frameDisplacement.y", -0.1),
+        ("frameDisplacement.z", 0.1),
+        ("frameVelocity.y", 10.0),
+        ("trackIrregularity", -0.1),
+        ("wheelRailForce.input", 0.0),
+        ("wheelRailForce.input", 1.0e7),
+    ];
+    let mut cases = 0;
+    for state in [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+    ] {
+        let fmu = instance_in(state);
+        for &(name, value, rule) in &all {
+            let before = fmu.log_len();
+            let status = fmu.set_real(name, value);
+            let last = fmu.last().expect("a log line");
+            assert_eq!(
+                status, DISCARD,
+                "{state:?} {name} = {value}: {}",
+                last.message
+            );
+            assert_eq!(fmu.log_len(), before + 1);
+            assert_eq!(
+                (last.status, last.category.as_str()),
+                (DISCARD, "logStatusDiscard")
+            );
+            let value_text = format!("{name} = {value}");
+            for part in [name, &value_text, rule, "keeps its value"] {
+                assert!(
+                    last.message.contains(part),
+                    "{part:?} not in {:?}",
+                    last.message
+                );
+            }
+            cases += 1;
+        }
+        // The start values were kept; the limits are accepted.
+        if state == State::Instantiated {
+            fmu.setup(Some(1.0));
+            fmu.enter();
+        }
+        for info in VARIABLES.iter().filter(|v| v.causality == Causality::Input) {
+            let Some(axle_box_bearing::interface::Value::Real(start)) = info.start else {
+                panic!("{}: Real start", info.name)
+            };
+            assert_eq!(
+                fmu.real(info.name).to_bits(),
+                start.to_bits(),
+                "{}",
+                info.name
+            );
+        }
+        for &(name, value) in accepted {
+            assert_eq!(
+                fmu.set_real(name, value),
+                OK,
+                "{name} = {value}: {}",
+                fmu.last_message()
+            );
+            assert_eq!(fmu.real(name), value);
+        }
+    }
+    // Still usable in StepComplete after all those refusals (inputs back to sane values).
+    let fmu = instance_in(State::StepComplete);
+    for &(name, value, _) in &all {
+        assert_eq!(fmu.set_real(name, value), DISCARD);
+    }
+    assert_eq!(fmu.step(0.0, 1e-5), OK, "{}", fmu.last_message());
+    assert_eq!(cases, 3 * (14 + 24));
+}
+
+/// Every rule of `Parameters::check_values`, `check_track` and `derive`: a fresh instance,
+/// the parameters set in InitializationMode, and fmi2ExitInitializationMode refuses with
+/// "invalid parameter <name> = <value>: <rule>"; the instance is then in state Error and
+/// readable, and fmi2Reset brings it back.
+#[test]
+fn every_parameter_rule_is_refused_at_exit_initialization() {
+    let nan = f64::NAN;
+    let inf = f64::INFINITY;
+    // (parameters set, name in the message, value in the message, part of the rule)
+    let mut rules: Vec<(Vec<(&str, f64)>, &str, String, &str)> = Vec::new();
+    let positive = [
+        "rollerDiameter",
+        "rollerLength",
+        "innerRacewayDiameter",
+        "outerRacewayDiameter",
+        "rollerMass",
+        "innerRingMass",
+        "outerRingMass",
+        "youngsModulus",
+        "supportStiffness",
+        "wheelRadius",
+        "substepSize",
+    ];
+    for name in positive {
+        for value in [0.0, -1.0, nan, inf] {
+            rules.push((
+                vec![(name, value)],
+                name,
+                format!("{value}"),
+                "must be finite and > 0",
+            ));
+        }
+    }
+    for name in [
+        "contactDamping",
+        "supportDamping",
+        "contactStiffnessOverride",
+        "wheelRailConstantOverride",
+        "staticWheelLoadOverride",
+    ] {
+        for value in [-1.0, nan, inf] {
+            rules.push((
+                vec![(name, value)],
+                name,
+                format!("{value}"),
+                "must be finite and >= 0",
+            ));
+        }
+    }
+    for value in [-0.1, 0.5, nan] {
+        rules.push((
+            vec![("poissonRatio", value)],
+            "poissonRatio",
+            format!("{value}"),
+            "must lie in [0, 0.5)",
+        ));
+    }
+    for value in [nan, -inf] {
+        rules.push((
+            vec![("firstRollerAzimuth", value)],
+            "firstRollerAzimuth",
+            format!("{value}"),
+            "must be finite",
+        ));
+    }
+    for name in [
+        "outerRaceDefect.width",
+        "innerRaceDefect.width",
+        "rollerDefect.width",
+    ] {
+        for value in [-1e-3, 0.026, nan] {
+            rules.push((
+                vec![(name, value)],
+                name,
+                format!("{value}"),
+                "smaller than the roller diameter",
+            ));
+        }
+    }
+    for name in [
+        "outerRaceDefect.angularPosition",
+        "innerRaceDefect.angularPosition",
+    ] {
+        for value in [nan, inf] {
+            rules.push((
+                vec![(name, value)],
+                name,
+                format!("{value}"),
+                "must be finite",
+            ));
+        }
+    }
+    rules.push((
+        vec![("track.wavelengthMin", 0.005)],
+        "track.wavelengthMin",
+        "0.005".into(),
+        "must be finite and >= 0.01 m",
+    ));
+    rules.push((
+        vec![("track.wavelengthMin", nan)],
+        "track.wavelengthMin",
+        "NaN".into(),
+        "must be finite and >= 0.01 m",
+    ));
+    rules.push((
+        vec![("track.wavelengthMax", 1.0)],
+        "track.wavelengthMax",
+        "1".into(),
+        "must be finite and > track.wavelengthMin = 1 m",
+    ));
+    rules.push((
+        vec![("track.wavelengthMax", inf)],
+        "track.wavelengthMax",
+        "inf".into(),
+        "must be finite and > track.wavelengthMin",
+    ));
+    rules.push((
+        vec![("track.length", 50.0)],
+        "track.length",
+        "50".into(),
+        "must be finite and >= track.wavelengthMax = 80 m",
+    ));
+    rules.push((
+        vec![("track.wavelengthMin", 0.01)],
+        "track.length",
+        "4096".into(),
+        "at most 4194304 are allowed",
+    ));
+    rules.push((
+        vec![("track.wavelengthMax", 1.001), ("track.length", 100.5)],
+        "track.wavelengthMax",
+        "1.001".into(),
+        "no spectral line",
+    ));
+    rules.push((
+        vec![("outerRacewayDiameter", 0.16)],
+        "outerRacewayDiameter",
+        "0.16".into(),
+        "must exceed innerRacewayDiameter = 0.164 m",
+    ));
+    rules.push((
+        vec![("substepSize", 2e-3)],
+        "substepSize",
+        "0.002".into(),
+        "must be at most 1e-3 s",
+    ));
+    // Parameters::derive
+    rules.push((
+        vec![("outerRacewayDiameter", 0.217)],
+        "outerRacewayDiameter",
+        "0.217".into(),
+        "rollers would rattle freely",
+    ));
+    rules.push((
+        vec![("outerRacewayDiameter", 0.2159)],
+        "outerRacewayDiameter",
+        "0.2159".into(),
+        "beyond the Hertz line-contact law",
+    ));
+    rules.push((
+        vec![("substepSize", 1e-4)],
+        "substepSize",
+        "0.0001".into(),
+        "must not exceed the RK4 stability limit",
+    ));
+    // Integer rules at exit (rollerCount range, fit on the pitch circle, defect roller).
+    let integer_rules: Vec<(Vec<(&str, i32)>, &str, &str, &str)> = vec![
+        (
+            vec![("rollerCount", 2)],
+            "rollerCount",
+            "2",
+            "must lie in 3..=40",
+        ),
+        (
+            vec![("rollerCount", 41)],
+            "rollerCount",
+            "41",
+            "must lie in 3..=40",
+        ),
+        (
+            vec![("rollerCount", 40)],
+            "rollerCount",
+            "40",
+            "do not fit on the pitch circle",
+        ),
+        (
+            vec![("rollerDefect.roller", 0)],
+            "rollerDefect.roller",
+            "0",
+            "must lie in 1..=rollerCount (17)",
+        ),
+        (
+            vec![("rollerDefect.roller", 18)],
+            "rollerDefect.roller",
+            "18",
+            "must lie in 1..=rollerCount (17)",
+        ),
+    ];
+    let mut cases = 0;
+    let check = |fmu: &Fmu, name: &str, value: &str, rule: &str| {
+        let status = unsafe { fmi2ExitInitializationMode(fmu.c) };
+        let expected = format!("invalid parameter {name} = {value}: ");
+        fmu.assert_refused(status, &["fmi2ExitInitializationMode", &expected, rule]);
+        fmu.assert_in_error_state();
+        // Readable in state Error; fmi2Reset brings the instance back with the start values.
+        assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
+        fmu.initialize_with(&[("substepSize", 1e-5)]);
+        assert_eq!(fmu.step(0.0, 1e-4), OK, "{}", fmu.last_message());
+        assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
+    };
+    let fmu = Fmu::new();
+    for (sets, name, value, rule) in &rules {
+        fmu.setup(Some(1.0));
+        fmu.enter();
+        for &(parameter, x) in sets {
+            assert_eq!(
+                fmu.set_real(parameter, x),
+                OK,
+                "{parameter}: {}",
+                fmu.last_message()
+            );
+        }
+        check(&fmu, name, value, rule);
+        cases += 1;
+    }
+    for (sets, name, value, rule) in &integer_rules {
+        fmu.setup(Some(1.0));
+        fmu.enter();
+        for &(parameter, n) in sets {
+            assert_eq!(
+                fmu.set_integer(parameter, n),
+                OK,
+                "{parameter}: {}",
+                fmu.last_message()
+            );
+        }
+        check(&fmu, name, value, rule);
+        cases += 1;
+    }
+    // Refused already at fmi2SetInteger: negative counts and enumeration values outside the
+    // items. The old value is kept (readable in state Error).
+    for (name, value, rule, kept) in [
+        ("rollerCount", -1, "must not be negative", 17),
+        ("rollerDefect.roller", -3, "must not be negative", 1),
+        ("track.source", 5, "must be one of 1 (none)", 1),
+        ("track.source", 0, "must be one of 1 (none)", 1),
+        (
+            "wheelRail.mode",
+            3,
+            "must be one of 1 (hertz), 2 (external)",
+            1,
+        ),
+    ] {
+        let fmu = Fmu::new();
+        fmu.setup(Some(1.0));
+        fmu.enter();
+        let status = fmu.set_integer(name, value);
+        let expected = format!("invalid parameter {name} = {value}: ");
+        fmu.assert_refused(status, &["fmi2SetInteger", name, &expected, rule]);
+        assert_eq!(fmu.integer(name), kept);
+        cases += 1;
+    }
+    println!("{cases} parameter rules refused");
+    assert_eq!(cases, rules.len() + integer_rules.len() + 5);
+}
+
+/// What `do_step_refuses_bad_steps` in fmi2_api.rs does not check: -0 and -inf, a
+/// communication point off by more or less than the tolerance, a start time other than 0, a
+/// step ending exactly at the stop time, the step after it; and fmi2SetupExperiment's own
+/// refusals.
+#[test]
+fn do_step_and_setup_experiment_edge_cases() {
+    let fmu = Fmu::new();
+    fmu.setup(Some(10.0 + 2e-4));
+    unsafe {
+        assert_eq!(
+            fmi2SetupExperiment(fmu.c, FMI2_FALSE, 0.0, 10.0, FMI2_TRUE, 10.0 + 2e-4),
+            OK
+        );
+    }
+    fmu.enter();
+    fmu.set_real("substepSize", 1e-5);
+    fmu.exit();
+    let start = fmu.get_state();
+    for (time, h, parts) in [
+        (
+            10.0,
+            -0.0,
+            vec!["communicationStepSize = -0 must be finite and > 0"],
+        ),
+        (
+            10.0,
+            f64::NEG_INFINITY,
+            vec!["communicationStepSize = -inf must be finite and > 0"],
+        ),
+        (
+            f64::INFINITY,
+            1e-4,
+            vec!["currentCommunicationPoint = inf is not the current time 10"],
+        ),
+        (
+            0.0,
+            1e-4,
+            vec!["currentCommunicationPoint = 0 is not the current time 10"],
+        ),
+        (10.0 + 1e-7, 1e-4, vec!["is not the current time 10"]),
+        (10.0, 3e-4, vec!["passes stopTime"]),
+    ] {
+        fmu.set_state(start);
+        fmu.assert_refused(fmu.step(time, h), &parts);
+        fmu.assert_in_error_state();
+    }
+    fmu.set_state(start);
+    // Within the relative tolerance (1e-9 × 10 s) the point is accepted.
+    assert_eq!(fmu.step(10.0 + 1e-9, 1e-4), OK, "{}", fmu.last_message());
+    let mut time = 0.0;
+    assert_eq!(
+        unsafe { fmi2GetRealStatus(fmu.c, FMI2_LAST_SUCCESSFUL_TIME, &mut time) },
+        OK
+    );
+    assert_eq!(time, 10.0 + 1e-9 + 1e-4, "time = communication point + h");
+    // A step that ends at the stop time (within the tolerance) is accepted; the next is not.
+    assert_eq!(
+        fmu.step(time, 10.0 + 2e-4 - time),
+        OK,
+        "{}",
+        fmu.last_message()
+    );
+    fmu.assert_refused(fmu.step(10.0 + 2e-4, 1e-5), &["passes stopTime"]);
+    fmu.free_state(start);
+
+    // fmi2SetupExperiment refuses a non-finite start and a stop before the start.
+    for (start, stop_defined, stop, part) in [
+        (f64::NAN, FMI2_FALSE, 0.0, "startTime = NaN must be finite"),
+        (
+            f64::INFINITY,
+            FMI2_FALSE,
+            0.0,
+            "startTime = inf must be finite",
+        ),
+        (
+            1.0,
+            FMI2_TRUE,
+            0.5,
+            "stopTime = 0.5 must be finite and >= startTime = 1",
+        ),
+        (0.0, FMI2_TRUE, f64::NAN, "stopTime = NaN must be finite"),
+    ] {
+        let fmu = Fmu::new();
+        let status =
+            unsafe { fmi2SetupExperiment(fmu.c, FMI2_FALSE, 0.0, start, stop_defined, stop) };
+        fmu.assert_refused(status, &["fmi2SetupExperiment", part]);
+        fmu.assert_in_error_state();
+    }
+    // Without a stop time any step length is accepted.
+    let fmu = Fmu::new();
+    fmu.setup(None);
+    fmu.enter();
+    fmu.set_real("substepSize", 1e-5);
+    fmu.exit();
+    assert_eq!(fmu.step(0.0, 2e-3), OK, "{}", fmu.last_message());
+}
+
+/// Divergence, beyond tests/python/test_divergence.py: fmi2LastSuccessfulTime and
+/// fmi2Terminated through the C ABI before and after, every Real finite and bit-identical to
+/// before the step except the outputs that feed through from the frame input, the refused
+/// step is an illegal call sequence naming StepFailed, a state taken in StepFailed restores to
+/// StepFailed, and a state saved before the divergence (or fmi2Reset) brings the instance back.
+#[test]
+fn divergence_keeps_the_last_good_state_and_recovers() {
+    let fmu = Fmu::initialized();
+    let h = 1e-4;
+    for k in 0..3 {
+        assert_eq!(fmu.step(k as f64 * h, h), OK);
+    }
+    let good = fmu.get_state();
+    let before = fmu.reals();
+    assert_eq!(fmu.set_real("frameDisplacement.z", 0.05), OK);
+    let feedthrough: Vec<u32> = [
+        "frameDisplacement.z",
+        "supportForce.y",
+        "supportForce.z",
+        "outerRing.acceleration.y",
+        "outerRing.acceleration.z",
+    ]
+    .iter()
+    .map(|n| vr(n))
+    .collect();
+    let status = fmu.step(3.0 * h, 1e-3);
+    assert_eq!(status, DISCARD, "{}", fmu.last_message());
+    let last = fmu.last().unwrap();
+    assert_eq!(
+        (last.status, last.category.as_str()),
+        (DISCARD, "logStatusDiscard")
+    );
+    assert!(last.message.contains("diverged"), "{}", last.message);
+    let after = fmu.reals();
+    for ((reference, a), b) in real_references().iter().zip(&before).zip(&after) {
+        assert!(f64::from_bits(*b).is_finite());
+        if !feedthrough.contains(reference) {
+            assert_eq!(
+                a, b,
+                "value reference {reference} changed by the discarded step"
+            );
+        }
+    }
+    let mut time = 0.0;
+    let mut terminated = FMI2_FALSE;
+    unsafe {
+        assert_eq!(
+            fmi2GetRealStatus(fmu.c, FMI2_LAST_SUCCESSFUL_TIME, &mut time),
+            OK
+        );
+        assert_eq!(
+            fmi2GetBooleanStatus(fmu.c, FMI2_TERMINATED, &mut terminated),
+            OK
+        );
+    }
+    assert_eq!(time, 3.0 * h);
+    assert_eq!(terminated, FMI2_TRUE);
+    let failed = fmu.get_state();
+    fmu.assert_refused(
+        fmu.step(3.0 * h, h),
+        &["illegal call sequence: fmi2DoStep not allowed in state StepFailed"],
+    );
+    // A state taken after the divergence restores to StepFailed (terminated, same time).
+    fmu.set_state(failed);
+    fmu.assert_refused(fmu.step(3.0 * h, h), &["not allowed in state StepFailed"]);
+    // The state before the divergence continues, bit-identically to a run that never
+    // diverged.
+    fmu.set_state(good);
+    unsafe {
+        assert_eq!(
+            fmi2GetBooleanStatus(fmu.c, FMI2_TERMINATED, &mut terminated),
+            OK
+        );
+    }
+    assert_eq!(terminated, FMI2_FALSE);
+    assert_eq!(fmu.step(3.0 * h, h), OK, "{}", fmu.last_message());
+    let reference = Fmu::initialized();
+    for k in 0..4 {
+        assert_eq!(reference.step(k as f64 * h, h), OK);
+    }
+    assert_eq!(fmu.reals(), reference.reals());
+    // Or fmi2Terminate, then fmi2Reset.
+    fmu.set_state(failed);
+    assert_eq!(unsafe { fmi2Terminate(fmu.c) }, OK);
+    assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
+    fmu.initialize();
+    assert_eq!(fmu.step(0.0, h), OK);
+    fmu.free_state(failed);
+    fmu.free_state(good);
+}
+
+/// fmi2FreeInstance in every state (without fmi2Terminate), after an Error, after fmi2Reset
+/// from Error; FMU states outlive the instance that made them and are freed through another;
+/// fmi2FreeInstance(NULL) does nothing. (Leaks are measured by soak_memory.rs and valgrind.)
+#[test]
+fn free_in_every_state_and_states_outlive_their_instance() {
+    for state in STATES {
+        let fmu = instance_in(state);
+        let c = fmu.c;
+        let sink = unsafe { std::ptr::read(&fmu.sink) };
+        std::mem::forget(fmu);
+        unsafe { fmi2FreeInstance(c) };
+        drop(sink);
+    }
+    // Reset after Error, then free.
+    let fmu = instance_in(State::Error);
+    assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
+    fmu.initialize();
+    assert_eq!(fmu.step(0.0, 1e-5), OK);
+    drop(fmu);
+    // A state of a freed instance is plain data: another instance restores and frees it.
+    let first = Fmu::initialized();
+    assert_eq!(first.step(0.0, 1e-5), OK);
+    let state = first.get_state();
+    let expected = first.reals();
+    drop(first);
+    let second = Fmu::new();
+    second.set_state(state);
+    assert_eq!(second.reals(), expected);
+    second.free_state(state);
+    unsafe { fmi2FreeInstance(std::ptr::null_mut()) };
+}
