@@ -936,6 +936,9 @@ fn refused_inputs_are_discarded_and_the_old_value_kept() {
     assert_eq!(cases, 3 * (14 + 24));
 }
 
+/// (parameters set, name in the message, value in the message, part of the rule)
+type Rule<'a, T, V> = (Vec<(&'a str, T)>, &'a str, V, &'a str);
+
 /// Every rule of `Parameters::check_values`, `check_track` and `derive`: a fresh instance,
 /// the parameters set in InitializationMode, and fmi2ExitInitializationMode refuses with
 /// "invalid parameter <name> = <value>: <rule>"; the instance is then in state Error and
@@ -945,7 +948,7 @@ fn every_parameter_rule_is_refused_at_exit_initialization() {
     let nan = f64::NAN;
     let inf = f64::INFINITY;
     // (parameters set, name in the message, value in the message, part of the rule)
-    let mut rules: Vec<(Vec<(&str, f64)>, &str, String, &str)> = Vec::new();
+    let mut rules: Vec<Rule<f64, String>> = Vec::new();
     let positive = [
         "rollerDiameter",
         "rollerLength",
@@ -1102,7 +1105,7 @@ fn every_parameter_rule_is_refused_at_exit_initialization() {
         "must not exceed the RK4 stability limit",
     ));
     // Integer rules at exit (rollerCount range, fit on the pitch circle, defect roller).
-    let integer_rules: Vec<(Vec<(&str, i32)>, &str, &str, &str)> = vec![
+    let integer_rules: Vec<Rule<i32, &str>> = vec![
         (
             vec![("rollerCount", 2)],
             "rollerCount",

@@ -55,7 +55,7 @@ impl Checker<'_> {
 
     fn recover(&mut self, what: &str) {
         self.count += 1;
-        if self.count % 50 == 0 {
+        if self.count.is_multiple_of(50) {
             assert_eq!(unsafe { fmi2Reset(self.fmu.c) }, OK);
             self.fmu.initialize_with(&[("substepSize", 1e-5)]);
             assert_eq!(

@@ -55,12 +55,19 @@ fn scenario() {
         one_round(&victim, false);
     }
     let after = resident_bytes();
-    assert_eq!(bystander.reals(), reference.reals(), "the bystander is undisturbed");
+    assert_eq!(
+        bystander.reals(),
+        reference.reals(),
+        "the bystander is undisturbed"
+    );
     // The victim works again after fmi2Reset.
     victim.initialize_with(&[("substepSize", 1e-5)]);
     assert_eq!(victim.step(0.0, h), OK);
     println!("RSS before {before} after {after} bytes over 2000 panics");
-    assert!(after <= before + (1 << 20), "RSS grew from {before} to {after}");
+    assert!(
+        after <= before + (1 << 20),
+        "RSS grew from {before} to {after}"
+    );
 }
 
 #[test]
@@ -73,7 +80,12 @@ fn panic_child_process() {
 #[test]
 fn a_panic_is_contained_logged_silent_and_leak_free() {
     let output = Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "panic_child_process", "--nocapture", "--test-threads=1"])
+        .args([
+            "--exact",
+            "panic_child_process",
+            "--nocapture",
+            "--test-threads=1",
+        ])
         .env(CHILD, "1")
         .env("RUST_BACKTRACE", "1")
         .output()

@@ -28,7 +28,7 @@ fn cycle(k: usize) {
     let (status, copy) = fmu.deserialize(&blob);
     assert_eq!(status, OK);
     fmu.free_state(copy);
-    if k % 2 == 0 {
+    if k.is_multiple_of(2) {
         // An Error (logged: the message is built and passed to the logger), then fmi2Reset.
         let mut x = 0.0;
         assert_eq!(unsafe { fmi2GetReal(fmu.c, &999_999, 1, &mut x) }, ERROR);
@@ -48,7 +48,7 @@ fn resident_memory_is_flat_over_many_lifecycles() {
     let mut peak = after_warm_up;
     for k in 0..CYCLES {
         cycle(k);
-        if k % 500 == 0 {
+        if k.is_multiple_of(500) {
             peak = peak.max(resident_bytes());
         }
     }
