@@ -160,8 +160,12 @@ fn damaged_blobs_are_refused_and_the_instance_recovers() {
 
 /// A blob whose checksum is valid but whose time is NaN (only a crafted or corrupted file
 /// gives one) is "a corrupted blob" (FMI.md: FMU state) and must be refused.
+///
+/// Story: the hardening battery found that such a blob was accepted ("restored at t = NaN s")
+/// and that fmi2DoStep then accepted any communication point, because `(a - NaN).abs() > tol`
+/// is false. Fix: `FmuState::check_times` in DeSerialize and SetFMUstate, and a NaN-failing
+/// comparison in fmi2DoStep.
 #[test]
-#[ignore = "bug: fmi2DeSerializeFMUstate/fmi2SetFMUstate accept a non-finite time; fmi2DoStep then accepts any communication point"]
 fn a_blob_with_a_non_finite_time_is_refused() {
     let fmu = Fmu::new();
     fmu.initialize_with(&[("substepSize", 1e-5)]);

@@ -39,6 +39,29 @@ pub struct FmuState {
     pub model: Option<ModelSnapshot>,
 }
 
+impl FmuState {
+    /// The times must make sense: a state comes from outside (a file) and is checked before
+    /// use; a NaN time would disable the communication-point check of fmi2DoStep.
+    pub fn check_times(&self) -> Result<(), String> {
+        let stop_ok = self
+            .stop_time
+            .is_none_or(|stop| stop.is_finite() && stop >= self.start_time);
+        if self.time.is_finite()
+            && self.start_time.is_finite()
+            && self.time >= self.start_time
+            && stop_ok
+        {
+            Ok(())
+        } else {
+            Err(format!(
+                "the FMU state's times are inconsistent (time {}, start time {}, stop time {:?}): \
+                 they must be finite with start <= time and start <= stop",
+                self.time, self.start_time, self.stop_time
+            ))
+        }
+    }
+}
+
 /// FNV-1a, 64 bit.
 pub fn fnv1a64(bytes: &[u8]) -> u64 {
     let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
@@ -122,5 +145,8 @@ pub fn deserialize(blob: &[u8]) -> Result<FmuState, String> {
     if fnv1a64(&blob[..checked]) != checksum {
         return Err("serialized FMU state is corrupted (checksum mismatch)".into());
     }
-    postcard::from_bytes(payload).map_err(|e| format!("serialized FMU state does not decode: {e}"))
+    let state: FmuState = postcard::from_bytes(payload)
+        .map_err(|e| format!("serialized FMU state does not decode: {e}"))?;
+    state.check_times()?;
+    Ok(state)
 }

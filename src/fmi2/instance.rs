@@ -425,7 +425,8 @@ impl Instance {
             ));
         }
         let tolerance = TIME_TOLERANCE * self.time.abs().max(1.0);
-        if !communication_point.is_finite() || (communication_point - self.time).abs() > tolerance {
+        // Written so that a NaN on either side fails the check.
+        if !((communication_point - self.time).abs() <= tolerance) {
             return self.fail(&format!(
                 "fmi2DoStep: currentCommunicationPoint = {communication_point} is not the \
                  current time {} of the FMU",
@@ -556,6 +557,9 @@ impl Instance {
             LifecycleState::Error | LifecycleState::Fatal
         ) {
             return self.fail("fmi2SetFMUstate: the FMU state is of a failed instance");
+        }
+        if let Err(message) = state.check_times() {
+            return self.fail(&format!("fmi2SetFMUstate: {message}"));
         }
         let model = match &state.model {
             Some(snapshot) => match Model::restore(snapshot.clone()) {
