@@ -425,8 +425,9 @@ impl Instance {
             ));
         }
         let tolerance = TIME_TOLERANCE * self.time.abs().max(1.0);
-        // Written so that a NaN on either side fails the check.
-        if !((communication_point - self.time).abs() <= tolerance) {
+        // A NaN on either side must fail the check (a NaN comparison is false).
+        let on_time = (communication_point - self.time).abs() <= tolerance;
+        if !on_time {
             return self.fail(&format!(
                 "fmi2DoStep: currentCommunicationPoint = {communication_point} is not the \
                  current time {} of the FMU",
