@@ -1,18 +1,23 @@
 //! Writes the `.fmu` zip. Entry names use forward slashes and no `./` prefix; timestamps are
-//! fixed (1980-01-01, the zip epoch) so the same inputs give the same bytes.
+//! fixed (1980-01-01, the zip epoch) so the same inputs give the same bytes. Figures follow
+//! `documentation/index.html` in the order given (the packager sorts them by name).
 
 use std::io::{Cursor, Seek, Write};
 
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
-/// The three entries of the archive, in the order they are written.
+use crate::figures::Figure;
+
+/// The entries of the archive, in the order they are written.
 pub struct Contents<'a> {
     pub model_identifier: &'a str,
     /// The model description, byte for byte (its GUID is a hash of this text).
     pub model_description: &'a [u8],
     pub library: &'a [u8],
     pub documentation: &'a str,
+    /// Each written as `documentation/<name>`, stored (a PNG is compressed already).
+    pub figures: &'a [Figure],
 }
 
 /// Archive path of the shared library for `model_identifier`.
@@ -55,6 +60,15 @@ fn write_entries<W: Write + Seek>(
         writer.start_file(name, options.unix_permissions(mode))?;
         writer.write_all(data)?;
     }
+    for figure in contents.figures {
+        writer.start_file(
+            format!("documentation/{}", figure.name),
+            options
+                .compression_method(CompressionMethod::Stored)
+                .unix_permissions(0o644),
+        )?;
+        writer.write_all(&figure.bytes)?;
+    }
     Ok(())
 }
 
@@ -63,14 +77,27 @@ mod tests {
     use super::*;
     use std::io::Read;
 
-    fn sample_archive() -> Vec<u8> {
+    fn sample_archive_with(figures: &[Figure]) -> Vec<u8> {
         build(&Contents {
             model_identifier: "Sample_1",
             model_description: b"<fmiModelDescription/>",
             library: b"\x7fELF not really",
             documentation: "<html></html>",
+            figures,
         })
         .unwrap()
+    }
+
+    fn sample_archive() -> Vec<u8> {
+        sample_archive_with(&[])
+    }
+
+    fn sample_figures() -> [Figure; 2] {
+        ["a.png", "b-2.png"].map(|name| Figure {
+            name: name.into(),
+            caption: String::new(),
+            bytes: format!("PNG-ish {name} bytes").into_bytes(),
+        })
     }
 
     #[test]
@@ -100,5 +127,36 @@ mod tests {
     #[test]
     fn same_inputs_give_the_same_bytes() {
         assert_eq!(sample_archive(), sample_archive());
+    }
+
+    #[test]
+    fn figures_follow_the_page_under_documentation_with_their_bytes() {
+        let figures = sample_figures();
+        let mut archive = zip::ZipArchive::new(Cursor::new(sample_archive_with(&figures))).unwrap();
+        let names: Vec<String> = archive
+            .file_names()
+            .map(|name| name.unwrap().into_owned())
+            .collect();
+        assert_eq!(
+            names[2..],
+            [
+                "documentation/index.html",
+                "documentation/a.png",
+                "documentation/b-2.png"
+            ]
+        );
+        for figure in &figures {
+            let mut bytes = Vec::new();
+            let mut entry = archive
+                .by_name(&format!("documentation/{}", figure.name))
+                .unwrap();
+            assert_eq!(entry.last_modified(), Some(DateTime::DEFAULT));
+            entry.read_to_end(&mut bytes).unwrap();
+            assert_eq!(bytes, figure.bytes);
+        }
+        assert_eq!(
+            sample_archive_with(&figures),
+            sample_archive_with(&sample_figures())
+        );
     }
 }

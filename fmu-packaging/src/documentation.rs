@@ -1,11 +1,13 @@
 //! Generates `documentation/index.html` from the model description, so the page always lists
 //! exactly the variables the FMU declares. Every piece of text taken from the XML goes through
-//! [`escape`] once, at the point where it is written.
+//! [`escape`] once, at the point where it is written. The validation table (already HTML, from
+//! [`crate::markdown`]) and the validation figures are optional sections after the model.
 
 use std::fmt::Write;
 
 use quick_xml::escape::escape;
 
+use crate::figures::Figure;
 use crate::model_description::ModelDescription;
 
 /// Frames and conventions of the model. Hand-written: the XML cannot say this.
@@ -69,8 +71,9 @@ const FMPY_SNIPPET: &str = "from fmpy import simulate_fmu\n\
 r = simulate_fmu('AxleBoxBearing.fmu', stop_time=0.1, output=['outerRing.acceleration.z'])\n\
 print(r['time'][-1], r['outerRing.acceleration.z'][-1])";
 
-/// The whole HTML page for `model`.
-pub fn render(model: &ModelDescription) -> String {
+/// The whole HTML page for `model`, with a "Validation" section when `validation` (HTML) is
+/// given and a "Validation figures" section when `figures` is not empty.
+pub fn render(model: &ModelDescription, validation: Option<&str>, figures: &[Figure]) -> String {
     let mut html = String::new();
     // Writing into a String cannot fail, so the `fmt::Result`s below are ignored with `let _`.
     let title = escape(model.model_name.as_str());
@@ -83,6 +86,8 @@ pub fn render(model: &ModelDescription) -> String {
          th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }}\n\
          th {{ background: #eee; }}\n\
          code, pre {{ background: #f6f6f6; }}\n\
+         figure {{ margin: 1em 0; }}\n\
+         figure img {{ max-width: 100%; height: auto; }}\n\
          </style>\n</head>\n<body>\n<h1>{title}</h1>\n"
     );
     let _ = writeln!(html, "<p>{}</p>", escape(model.description.as_str()));
@@ -116,6 +121,11 @@ pub fn render(model: &ModelDescription) -> String {
     html.push_str("</table>\n");
 
     html.push_str(CONVENTIONS);
+    if let Some(validation) = validation {
+        html.push_str("<h2>Validation</h2>\n");
+        html.push_str(validation);
+    }
+    write_figures(&mut html, figures);
     write_variables(&mut html, model);
     write_units(&mut html, model);
     write_log_categories(&mut html, model);
@@ -126,6 +136,21 @@ pub fn render(model: &ModelDescription) -> String {
         escape(FMPY_SNIPPET)
     );
     html
+}
+
+fn write_figures(html: &mut String, figures: &[Figure]) {
+    if figures.is_empty() {
+        return;
+    }
+    html.push_str("<h2>Validation figures</h2>\n");
+    for figure in figures {
+        let name = escape(figure.name.as_str());
+        let caption = escape(figure.caption.as_str());
+        let _ = writeln!(
+            html,
+            "<figure>\n<img src=\"{name}\" alt=\"{caption}\">\n<figcaption>{caption}</figcaption>\n</figure>"
+        );
+    }
 }
 
 fn write_variables(html: &mut String, model: &ModelDescription) {
@@ -212,7 +237,7 @@ mod tests {
     #[test]
     fn every_variable_is_listed_once_with_its_unit() {
         let model = parse(SAMPLE).unwrap();
-        let html = render(&model);
+        let html = render(&model, None, &[]);
         let rows: Vec<&str> = html
             .lines()
             .filter(|line| line.starts_with("<tr><td><code>"))
@@ -231,7 +256,7 @@ mod tests {
 
     #[test]
     fn text_from_the_xml_is_escaped() {
-        let html = render(&parse(SAMPLE).unwrap());
+        let html = render(&parse(SAMPLE).unwrap(), None, &[]);
         assert!(html.contains("A &lt;small&gt; &amp; simple model"));
         assert!(html.contains("<code>x&lt;y</code>"));
         assert!(html.contains("Radial clearance &quot;P_d&quot;"));
@@ -240,7 +265,7 @@ mod tests {
 
     #[test]
     fn page_carries_header_conventions_and_snippet() {
-        let html = render(&parse(SAMPLE).unwrap());
+        let html = render(&parse(SAMPLE).unwrap(), None, &[]);
         for needle in [
             "<code>{0000}</code>",
             "<code>1.2</code>",
@@ -249,5 +274,33 @@ mod tests {
         ] {
             assert!(html.contains(needle), "{needle}");
         }
+    }
+
+    #[test]
+    fn without_validation_or_figures_the_page_has_neither_section() {
+        let html = render(&parse(SAMPLE).unwrap(), None, &[]);
+        assert!(!html.contains("<h2>Validation"), "{html}");
+        assert!(!html.contains("<img"), "{html}");
+    }
+
+    #[test]
+    fn validation_and_figures_get_their_sections_with_escaped_captions() {
+        let figures = [Figure {
+            name: "b.png".into(),
+            caption: "f_o at 194.5 Hz & \"more\" <here>".into(),
+            bytes: Vec::new(),
+        }];
+        let validation = crate::markdown::to_html("| a |\n|---|\n| 1 |\n").unwrap();
+        let html = render(&parse(SAMPLE).unwrap(), Some(&validation), &figures);
+        let caption = "f_o at 194.5 Hz &amp; &quot;more&quot; &lt;here&gt;";
+        for needle in [
+            "<h2>Validation</h2>\n<table class=\"validation\">\n<tr><th>a</th></tr>\n",
+            "<h2>Validation figures</h2>\n",
+            &format!("<img src=\"b.png\" alt=\"{caption}\">"),
+            &format!("<figcaption>{caption}</figcaption>"),
+        ] {
+            assert!(html.contains(needle), "{needle}");
+        }
+        assert!(html.find("<h2>Validation</h2>") < html.find("<h2>Variables"));
     }
 }

@@ -15,6 +15,8 @@ pub enum PackagingError {
     },
     /// The model description is not well-formed XML, or lacks what the FMU needs.
     ModelDescription { path: PathBuf, message: String },
+    /// A figure, its caption or the validation text is not what the page can show.
+    Invalid { path: PathBuf, message: String },
     /// Writing the archive failed.
     Write { path: PathBuf, message: String },
     /// The command line could not be understood.
@@ -35,7 +37,9 @@ impl fmt::Display for PackagingError {
                 Ok(())
             }
             Self::Read { path, source } => write!(f, "cannot read {}: {source}", path.display()),
-            Self::ModelDescription { path, message } => write!(f, "{}: {message}", path.display()),
+            Self::ModelDescription { path, message } | Self::Invalid { path, message } => {
+                write!(f, "{}: {message}", path.display())
+            }
             Self::Write { path, message } => {
                 write!(f, "cannot write {}: {message}", path.display())
             }
