@@ -10,6 +10,8 @@ import zipfile
 from collections import Counter
 from html.parser import HTMLParser
 
+from conftest import ROOT
+
 FMI2_FUNCTIONS = [
     # common to Model Exchange and Co-Simulation (25)
     "fmi2GetTypesPlatform",
@@ -79,14 +81,40 @@ def test_fmpy_validation_reports_no_problem(fmu_path):
     assert problems == [], "\n".join(problems)
 
 
-def test_archive_holds_exactly_the_three_entries(fmu_path, model_description):
+def test_archive_holds_the_three_entries_and_exactly_the_docs_figures(fmu_path, model_description):
     identifier = model_description.coSimulation.modelIdentifier
     with zipfile.ZipFile(fmu_path) as archive:
         names = archive.namelist()
         assert archive.testzip() is None
+    figures = [f"documentation/{path.name}" for path in sorted((ROOT / "docs").glob("*.png"))]
+    assert figures, "docs/*.png of the repository: expected at least docs/paper_outer.png"
     assert sorted(names) == sorted(
         ["modelDescription.xml", f"binaries/linux64/{identifier}.so", "documentation/index.html"]
+        + figures
     )
+
+
+class ImageSources(HTMLParser):
+    """The src attribute of every <img>."""
+
+    def __init__(self):
+        super().__init__()
+        self.sources = []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "img":
+            self.sources.append(dict(attrs).get("src"))
+
+
+def test_every_image_of_the_documentation_is_in_the_archive(fmu_path):
+    with zipfile.ZipFile(fmu_path) as archive:
+        names = set(archive.namelist())
+        html = archive.read("documentation/index.html").decode("utf-8")
+    parser = ImageSources()
+    parser.feed(html)
+    assert parser.sources, "documentation/index.html shows no figure"
+    missing = [src for src in parser.sources if f"documentation/{src}" not in names]
+    assert not missing, f"<img src> not in the FMU: {missing}"
 
 
 def test_library_exports_all_34_fmi2_functions_and_no_others(library_path):
