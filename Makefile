@@ -3,6 +3,9 @@
 #   make fmu    release library + packager -> target/fmu/AxleBoxBearing.fmu
 #   make demo   simulate the default experiment with fmpy -> results/demo.csv, results/demo.png
 #   make test   everything CI checks (see .ci/run)
+#   make bench  speed and memory figures (machine described, medians of repetitions), then the
+#               fmpy end-to-end run; ~2 min. `make accuracy`: accuracy-cost study, ~2 min.
+#               `make profile`: callgrind of 0.02 s healthy -> results/callgrind.out
 #   make clean  build outputs and results (keeps .venv; `make distclean` removes it too)
 
 SHELL := bash
@@ -17,7 +20,7 @@ LIBRARY := target/release/libaxle_box_bearing.so
 MODEL_DESCRIPTION := modelDescription/modelDescription.xml
 FMU := target/fmu/AxleBoxBearing.fmu
 
-.PHONY: venv fmu demo test clean distclean
+.PHONY: venv fmu demo test bench accuracy profile clean distclean
 
 venv: $(VENV_STAMP)
 
@@ -44,6 +47,23 @@ test:
 	$(MAKE) fmu
 	$(MAKE) venv
 	$(VENV_PYTHON) -m pytest -q tests/python
+
+bench: fmu venv
+	cargo bench --bench bench
+	$(VENV_PYTHON) benches/fmpy_e2e.py $(FMU) 3
+
+accuracy:
+	cargo bench --bench bench -- --accuracy
+
+profile:
+	cargo bench --bench bench --no-run
+	mkdir -p results
+	valgrind --tool=callgrind --callgrind-out-file=results/callgrind.out \
+		--collect-atstart=no '--toggle-collect=*Model*advance*' \
+		$$(cargo bench --bench bench --no-run --message-format=json 2>/dev/null \
+			| $(PYTHON) -c 'import json,sys; print([m["executable"] for m in map(json.loads, sys.stdin) if m.get("executable") and m["target"]["name"] == "bench"][0])') \
+		--profile-only
+	callgrind_annotate --inclusive=yes results/callgrind.out | head -40
 
 clean:
 	cargo clean
