@@ -5,7 +5,8 @@
 #   make test   everything CI checks (see .ci/run)
 #   make bench  speed and memory figures (machine described, medians of repetitions), then the
 #               fmpy end-to-end run; ~2 min. `make accuracy`: accuracy-cost study, ~2 min.
-#               `make profile`: callgrind of 0.02 s healthy -> results/callgrind.out
+#               `make profile`: callgrind of 0.02 s healthy -> results/callgrind.out;
+#               `make profile-abi`: instruction counts of the C-ABI overhead per doStep
 #   make clean  build outputs and results (keeps .venv; `make distclean` removes it too)
 
 SHELL := bash
@@ -20,7 +21,11 @@ LIBRARY := target/release/libaxle_box_bearing.so
 MODEL_DESCRIPTION := modelDescription/modelDescription.xml
 FMU := target/fmu/AxleBoxBearing.fmu
 
-.PHONY: venv fmu demo test bench accuracy profile clean distclean
+.PHONY: venv fmu demo test bench accuracy profile profile-abi clean distclean
+
+# The bench executable cargo built (its file name carries a hash).
+BENCH_EXE = $$(cargo bench --bench bench --no-run --message-format=json 2>/dev/null \
+	| $(PYTHON) -c 'import json,sys; print([m["executable"] for m in map(json.loads, sys.stdin) if m.get("executable") and m["target"]["name"] == "bench"][0])')
 
 venv: $(VENV_STAMP)
 
@@ -60,10 +65,21 @@ profile:
 	mkdir -p results
 	valgrind --tool=callgrind --callgrind-out-file=results/callgrind.out \
 		--collect-atstart=no '--toggle-collect=*Model*advance*' \
-		$$(cargo bench --bench bench --no-run --message-format=json 2>/dev/null \
-			| $(PYTHON) -c 'import json,sys; print([m["executable"] for m in map(json.loads, sys.stdin) if m.get("executable") and m["target"]["name"] == "bench"][0])') \
-		--profile-only
+		$(BENCH_EXE) --profile-only
 	callgrind_annotate --inclusive=yes results/callgrind.out | head -40
+
+# Instructions of doStep + GetReal through the C ABI vs Model::advance + outputs(), 1/10/100
+# substeps per doStep (2000 substeps each): overhead = (abi_loop − direct_loop) / doSteps.
+profile-abi:
+	cargo bench --bench bench --no-run
+	mkdir -p results
+	for s in 1 10 100; do \
+		valgrind --tool=callgrind --callgrind-out-file=results/callgrind-abi-$$s.out \
+			--collect-atstart=no '--toggle-collect=*abi_loop*' '--toggle-collect=*direct_loop*' \
+			$(BENCH_EXE) --abi-instructions $$s > /dev/null 2>&1; \
+		echo "$$s substeps per doStep ($$((2000 / s)) doSteps):"; \
+		callgrind_annotate --inclusive=yes results/callgrind-abi-$$s.out | grep -E '(abi_loop|direct_loop) \['; \
+	done
 
 clean:
 	cargo clean

@@ -134,6 +134,18 @@ fn rss_kb(field: &str) -> u64 {
         .unwrap_or(0)
 }
 
+/// CPU time of this thread [s] (CLOCK_THREAD_CPUTIME_ID): unlike wall time it does not count
+/// the time the thread waits while other users' jobs run on the shared cores.
+fn thread_cpu() -> f64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid out-pointer.
+    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
 fn machine() {
     let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
     let field = |name: &str| {
@@ -248,14 +260,15 @@ fn model(parameters: Parameters) -> Model {
     Model::new(parameters, Inputs::default()).expect("bench case initializes")
 }
 
-/// Wall seconds to advance `model` by `duration` in communication steps of `step`.
-fn time_advance(model: &mut Model, duration: f64, step: f64) -> f64 {
+/// (wall, thread CPU) seconds to advance `model` by `duration` in communication steps of `step`.
+fn time_advance(model: &mut Model, duration: f64, step: f64) -> (f64, f64) {
     let steps = (duration / step).round() as usize;
+    let cpu = thread_cpu();
     let start = Instant::now();
     for _ in 0..steps {
         model.advance(step).expect("no divergence");
     }
-    start.elapsed().as_secs_f64()
+    (start.elapsed().as_secs_f64(), thread_cpu() - cpu)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -277,20 +290,25 @@ fn real_time_factors() {
         ),
     ];
     let mut samples = vec![Vec::new(); cases.len()];
+    let mut cpu_samples = vec![Vec::new(); cases.len()];
     // Interleaved: each repetition runs every case once, so drift of the shared machine hits
     // all cases alike.
     for _ in 0..REPETITIONS {
         for (k, (_, make)) in cases.iter().enumerate() {
             let mut m = model(make());
-            samples[k].push(time_advance(&mut m, SIMULATED, 1e-3) / SIMULATED);
+            let (wall, cpu) = time_advance(&mut m, SIMULATED, 1e-3);
+            samples[k].push(wall / SIMULATED);
+            cpu_samples[k].push(cpu / SIMULATED);
         }
     }
-    for ((name, _), s) in cases.iter().zip(&samples) {
+    for (((name, _), s), c) in cases.iter().zip(&samples).zip(&cpu_samples) {
         let (lo, hi) = spread(s);
         let rtf = median(s.clone());
+        let cpu = median(c.clone());
         println!(
-            "{name:<58} RTF {rtf:7.3}  [{lo:.3}..{hi:.3}]  = {:6.0} ns per RK4 step",
-            rtf * 1e-6 * 1e9
+            "{name:<58} RTF wall {rtf:6.3} [{lo:.3}..{hi:.3}], thread CPU {cpu:6.3} \
+             = {:5.0} ns CPU per RK4 step",
+            cpu * 1e3
         );
     }
     println!();
@@ -304,7 +322,7 @@ fn roller_scaling() {
     const REPETITIONS: usize = 5;
     println!(
         "== cost vs roller count (healthy, h = 1 µs, {SIMULATED} s per repetition, \
-         {REPETITIONS} repetitions, median; RHS = RK4 step / 4, i.e. including the RK4 vector \
+         {REPETITIONS} repetitions, median thread CPU time; RHS = RK4 step / 4, i.e. including the RK4 vector \
          updates; outputs() = one extra RHS with the probe + output assembly)"
     );
     let cases = [(10usize, 0.026), (17, 0.026), (30, 0.016)];
@@ -329,17 +347,17 @@ fn roller_scaling() {
     for _ in 0..REPETITIONS {
         for (k, (n, d)) in cases.iter().enumerate() {
             let mut m = model(with_rollers(*n, *d));
-            let wall = time_advance(&mut m, SIMULATED, 1e-3);
+            let (_, cpu) = time_advance(&mut m, SIMULATED, 1e-3);
             let evaluations = m.rhs_evaluations() as f64;
-            step_ns[k].push(wall / (evaluations / 4.0) * 1e9);
+            step_ns[k].push(cpu / (evaluations / 4.0) * 1e9);
             let calls = 20_000;
-            let start = Instant::now();
+            let start = thread_cpu();
             let mut sink = 0.0;
             for _ in 0..calls {
                 sink += std::hint::black_box(&m).outputs().outer_ring.acceleration[1];
             }
             std::hint::black_box(sink);
-            output_ns[k].push(start.elapsed().as_secs_f64() / calls as f64 * 1e9);
+            output_ns[k].push((thread_cpu() - start) / calls as f64 * 1e9);
         }
     }
     let base = median(step_ns[1].clone());
@@ -476,28 +494,15 @@ fn c_abi_overhead() {
         let (mut through_c, mut direct) = (Vec::new(), Vec::new());
         for _ in 0..REPETITIONS {
             let mut fmu = Fmu::new();
-            let mut out = [0.0; 3];
-            let start = Instant::now();
-            for _ in 0..count {
-                fmu.step(step);
-                fmu.get(&vrs, &mut out);
-            }
-            through_c.push(start.elapsed().as_secs_f64() / count as f64 * 1e9);
+            let start = thread_cpu();
+            let out = abi_loop(&mut fmu, &vrs, step, count);
+            through_c.push((thread_cpu() - start) / count as f64 * 1e9);
             std::hint::black_box(out);
 
             let mut m = model(healthy());
-            let mut sink = [0.0; 3];
-            let start = Instant::now();
-            for _ in 0..count {
-                m.advance(step).expect("no divergence");
-                let o = m.outputs();
-                sink = [
-                    o.outer_ring.acceleration[1],
-                    o.outer_ring.acceleration[0],
-                    o.wheel_rail_force,
-                ];
-            }
-            direct.push(start.elapsed().as_secs_f64() / count as f64 * 1e9);
+            let start = thread_cpu();
+            let sink = direct_loop(&mut m, step, count);
+            direct.push((thread_cpu() - start) / count as f64 * 1e9);
             std::hint::black_box(sink);
         }
         let (c, d) = (median(through_c), median(direct));
@@ -612,7 +617,7 @@ fn run_sampled(mut parameters: Parameters, h: f64) -> Result<Run, ModelError> {
     let count = (SIM_END / SAMPLE).round() as usize;
     let skip = (DISCARD / SAMPLE).round() as usize;
     let mut samples = Vec::with_capacity(count - skip);
-    let start = Instant::now();
+    let start = thread_cpu();
     for k in 0..count {
         m.advance(SAMPLE)?;
         if k + 1 > skip {
@@ -621,7 +626,7 @@ fn run_sampled(mut parameters: Parameters, h: f64) -> Result<Run, ModelError> {
     }
     Ok(Run {
         samples,
-        wall: start.elapsed().as_secs_f64(),
+        wall: thread_cpu() - start,
         outer_race_pass: m.outputs().frequencies.outer_race_pass,
     })
 }
@@ -673,10 +678,11 @@ fn squared_envelope_spectrum(x: &[f64], fs: f64) -> (f64, Vec<f64>) {
     (df, spectrum)
 }
 
-/// Largest line in (5 Hz, SPECTRUM_MAX], refined by a parabola through the three bins.
-fn main_line(df: f64, s: &[f64]) -> f64 {
-    let top = ((SPECTRUM_MAX / df) as usize).min(s.len() - 2);
-    let first = (5.0 / df).ceil() as usize;
+/// Largest line in [lo, hi] Hz, refined by a parabola through the three bins around it:
+/// (frequency [Hz], height).
+fn line_in(df: f64, s: &[f64], lo: f64, hi: f64) -> (f64, f64) {
+    let top = ((hi / df) as usize).min(s.len() - 2);
+    let first = ((lo / df).ceil() as usize).max(1);
     let k = (first..=top)
         .max_by(|&a, &b| s[a].total_cmp(&s[b]))
         .unwrap();
@@ -687,8 +693,12 @@ fn main_line(df: f64, s: &[f64]) -> f64 {
     } else {
         0.0
     };
-    (k as f64 + offset) * df
+    ((k as f64 + offset) * df, b - 0.25 * (a - c) * offset)
 }
+
+/// Lowest frequency searched for the main line (the Hann window's leakage of the slow
+/// envelope trend dominates the first bins).
+const LINE_MIN: f64 = 20.0;
 
 fn accuracy() {
     let substeps = [0.5e-6, 1e-6, 2e-6, 5e-6, 10e-6];
@@ -701,7 +711,8 @@ fn accuracy() {
         "   RMS error = |RMS_h − RMS_ref| / RMS_ref (mean removed); time error = ‖a_h − a_ref‖₂ / \
          ‖a_ref‖₂ sample by sample; spectrum error = ‖S_h − S_ref‖₂ / ‖S_ref‖₂ of the squared \
          envelope spectra 0–{SPECTRUM_MAX} Hz (band {}–{} kHz, Hann); line = largest line \
-         5–{SPECTRUM_MAX} Hz",
+         {LINE_MIN}–{SPECTRUM_MAX} Hz, f_o-line = largest line within ±10 % of the outer-race pass \
+         frequency f_o (frequency and height error)",
         BAND.0 / 1e3,
         BAND.1 / 1e3
     );
@@ -716,18 +727,28 @@ fn accuracy() {
         let fs = 1.0 / SAMPLE;
         let (df, s_ref) = squared_envelope_spectrum(&reference.samples, fs);
         let top = (SPECTRUM_MAX / df) as usize;
-        let line_ref = main_line(df, &s_ref);
+        let (line_ref, _) = line_in(df, &s_ref, LINE_MIN, SPECTRUM_MAX);
+        let f_o = reference.outer_race_pass;
+        let (fo_ref, fo_height_ref) = line_in(df, &s_ref, 0.9 * f_o, 1.1 * f_o);
         let rms_ref = rms(&reference.samples);
         println!(
             "   h = 0.25 µs (reference): RMS {rms_ref:.4e} m/s², main line {line_ref:.1} Hz \
-             (f_o = {:.1} Hz, bin {df:.2} Hz), wall {:.2} s → RTF {:.2}",
-            reference.outer_race_pass,
+             (f_o = {f_o:.1} Hz, line near f_o {fo_ref:.1} Hz height {fo_height_ref:.3e}, bin \
+             {df:.2} Hz), wall {:.2} s → RTF {:.2}",
             reference.wall,
             reference.wall / SIM_END
         );
         println!(
-            "   {:>8} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8}",
-            "h [µs]", "RMS err %", "time err %", "spec err %", "line [Hz]", "Δline Hz", "RTF"
+            "   {:>8} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>11} {:>9}",
+            "h [µs]",
+            "RMS err %",
+            "time err %",
+            "spec err %",
+            "line [Hz]",
+            "Δline Hz",
+            "Δf_o-line",
+            "f_o-height%",
+            "RTF (CPU)"
         );
         for &h in &substeps {
             match run_sampled(make(), h) {
@@ -746,15 +767,18 @@ fn accuracy() {
                         .sum::<f64>()
                         .sqrt()
                         / reference.samples.iter().map(|b| b * b).sum::<f64>().sqrt();
-                    let line = main_line(df, &s);
+                    let (line, _) = line_in(df, &s, LINE_MIN, SPECTRUM_MAX);
+                    let (fo, fo_height) = line_in(df, &s, 0.9 * f_o, 1.1 * f_o);
                     println!(
-                        "   {:8.2} {:10.4} {:10.4} {:10.4} {:10.1} {:10.2} {:8.3}",
+                        "   {:8.2} {:10.4} {:10.4} {:10.4} {:10.1} {:10.2} {:10.2} {:11.3} {:8.3}",
                         h * 1e6,
                         (rms(&run.samples) / rms_ref - 1.0).abs() * 100.0,
                         time_error * 100.0,
                         spectrum_error * 100.0,
                         line,
                         line - line_ref,
+                        fo - fo_ref,
+                        (fo_height / fo_height_ref - 1.0) * 100.0,
                         run.wall / SIM_END
                     );
                 }
@@ -802,9 +826,10 @@ fn stability_limit(name: &str, make: fn() -> Parameters) {
 
 fn profile_only() {
     let mut m = model(healthy());
-    let wall = time_advance(&mut m, 0.02, 1e-3);
+    let (wall, cpu) = time_advance(&mut m, 0.02, 1e-3);
     println!(
-        "profile-only: 0.02 s healthy in {wall:.3} s, {} RHS evaluations",
+        "profile-only: 0.02 s healthy in {wall:.3} s wall, {cpu:.3} s thread CPU, {} RHS \
+         evaluations",
         m.rhs_evaluations()
     );
 }
