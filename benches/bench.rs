@@ -486,7 +486,8 @@ fn c_abi_overhead() {
         "== one doStep: fmi2DoStep + fmi2GetReal of 3 outputs (outerRing.acceleration.z/y, \
          wheelRailForce) vs Model::advance + outputs() on the model; healthy, h = 1 µs; \
          {SUBSTEPS_TOTAL} substeps per repetition, {REPETITIONS} interleaved repetitions, \
-         median ns per doStep"
+         median thread-CPU ns per doStep; `make profile-abi` counts the overhead in \
+         instructions, which resolves it far better"
     );
     for substeps in [1usize, 10, 100] {
         let step = substeps as f64 * 1e-6;
@@ -734,7 +735,7 @@ fn accuracy() {
         println!(
             "   h = 0.25 µs (reference): RMS {rms_ref:.4e} m/s², main line {line_ref:.1} Hz \
              (f_o = {f_o:.1} Hz, line near f_o {fo_ref:.1} Hz height {fo_height_ref:.3e}, bin \
-             {df:.2} Hz), wall {:.2} s → RTF {:.2}",
+             {df:.2} Hz), thread CPU {:.2} s → RTF (CPU) {:.2}",
             reference.wall,
             reference.wall / SIM_END
         );
