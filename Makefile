@@ -4,6 +4,10 @@
 #   make demo   simulate the default experiment with fmpy -> results/demo.csv, results/demo.png
 #   make test   everything CI checks (see .ci/run)
 #   make test-valgrind  memcheck over a full lifecycle of the packaged library (C driver)
+#   make bench  speed and memory figures (machine described, medians of repetitions), then the
+#               fmpy end-to-end run; ~2 min. `make accuracy`: accuracy-cost study, ~2 min.
+#               `make profile`: callgrind of 0.02 s healthy -> results/callgrind.out;
+#               `make profile-abi`: instruction counts of the C-ABI overhead per doStep
 #   make clean  build outputs and results (keeps .venv; `make distclean` removes it too)
 
 SHELL := bash
@@ -18,7 +22,11 @@ LIBRARY := target/release/libaxle_box_bearing.so
 MODEL_DESCRIPTION := modelDescription/modelDescription.xml
 FMU := target/fmu/AxleBoxBearing.fmu
 
-.PHONY: venv fmu demo test test-valgrind clean distclean
+.PHONY: venv fmu demo test test-valgrind bench accuracy profile profile-abi clean distclean
+
+# The bench executable cargo built (its file name carries a hash).
+BENCH_EXE = $$(cargo bench --bench bench --no-run --message-format=json 2>/dev/null \
+	| $(PYTHON) -c 'import json,sys; print([m["executable"] for m in map(json.loads, sys.stdin) if m.get("executable") and m["target"]["name"] == "bench"][0])')
 
 venv: $(VENV_STAMP)
 
@@ -61,6 +69,34 @@ test-valgrind: fmu venv
 		--keep-debuginfo=yes --suppressions=tests/c/valgrind.supp \
 		$(VALGRIND_DIR)/lifecycle_driver $(CURDIR)/$(VALGRIND_DIR)/AxleBoxBearing.so \
 		"$$(grep -o 'guid="[^"]*"' $(MODEL_DESCRIPTION) | head -1 | cut -d'"' -f2)"
+
+bench: fmu venv
+	cargo bench --bench bench
+	$(VENV_PYTHON) benches/fmpy_e2e.py $(FMU) 3
+
+accuracy:
+	cargo bench --bench bench -- --accuracy
+
+profile:
+	cargo bench --bench bench --no-run
+	mkdir -p results
+	valgrind --tool=callgrind --callgrind-out-file=results/callgrind.out \
+		--collect-atstart=no '--toggle-collect=*Model*advance*' \
+		$(BENCH_EXE) --profile-only
+	callgrind_annotate --inclusive=yes results/callgrind.out | head -40
+
+# Instructions of doStep + GetReal through the C ABI vs Model::advance + outputs(), 1/10/100
+# substeps per doStep (2000 substeps each): overhead = (abi_loop − direct_loop) / doSteps.
+profile-abi:
+	cargo bench --bench bench --no-run
+	mkdir -p results
+	for s in 1 10 100; do \
+		valgrind --tool=callgrind --callgrind-out-file=results/callgrind-abi-$$s.out \
+			--collect-atstart=no '--toggle-collect=*abi_loop*' '--toggle-collect=*direct_loop*' \
+			$(BENCH_EXE) --abi-instructions $$s > /dev/null 2>&1; \
+		echo "$$s substeps per doStep ($$((2000 / s)) doSteps):"; \
+		callgrind_annotate --inclusive=yes results/callgrind-abi-$$s.out | grep -E '(abi_loop|direct_loop) \['; \
+	done
 
 clean:
 	cargo clean
