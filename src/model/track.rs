@@ -149,15 +149,21 @@ impl TrackProfile {
         self.spacing
     }
 
-    /// z at distance `x` [m] by periodic Catmull–Rom interpolation (C¹, exact at the samples).
+    /// The four samples around distance `x` and the fraction t ∈ [0, 1) between the middle two
+    /// (periodic indexing).
     #[inline]
-    pub fn at(&self, x: f64) -> f64 {
+    fn neighbours(&self, x: f64) -> ([f64; 4], f64) {
         let n = self.values.len();
         let u = (x / self.spacing).rem_euclid(n as f64);
         let i = (u.floor() as usize).min(n - 1);
-        let t = u - i as f64;
         let v = |k: usize| self.values[k % n];
-        let (p0, p1, p2, p3) = (v(i + n - 1), v(i), v(i + 1), v(i + 2));
+        ([v(i + n - 1), v(i), v(i + 1), v(i + 2)], u - i as f64)
+    }
+
+    /// z at distance `x` [m] by periodic Catmull–Rom interpolation (C¹, exact at the samples).
+    #[inline]
+    pub fn at(&self, x: f64) -> f64 {
+        let ([p0, p1, p2, p3], t) = self.neighbours(x);
         let t2 = t * t;
         let t3 = t2 * t;
         0.5 * (2.0 * p1
@@ -168,12 +174,7 @@ impl TrackProfile {
 
     /// dz/dx at distance `x` [-]: the derivative of the interpolation of [`TrackProfile::at`].
     pub fn slope(&self, x: f64) -> f64 {
-        let n = self.values.len();
-        let u = (x / self.spacing).rem_euclid(n as f64);
-        let i = (u.floor() as usize).min(n - 1);
-        let t = u - i as f64;
-        let v = |k: usize| self.values[k % n];
-        let (p0, p1, p2, p3) = (v(i + n - 1), v(i), v(i + 1), v(i + 2));
+        let ([p0, p1, p2, p3], t) = self.neighbours(x);
         0.5 * ((p2 - p0)
             + 2.0 * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * t
             + 3.0 * (3.0 * (p1 - p2) + p3 - p0) * t * t)
