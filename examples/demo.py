@@ -26,6 +26,7 @@ from fmpy.model_description import ValidationError  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from envelope import peak_near, squared_envelope_spectrum  # noqa: E402
+from fmu_pool import Progress  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_FMU = ROOT / "target" / "fmu" / "AxleBoxBearing.fmu"
@@ -67,6 +68,13 @@ def main() -> int:
     outputs = SIGNALS + frequencies
 
     wall_start = time.perf_counter()
+    # Progress of simulated time on stderr (fmpy calls step_finished after every step).
+    progress = Progress(round((stop - start) / step), "simulated time (steps)")
+
+    def step_finished(*_):
+        progress.update()
+        return True
+
     result = simulate_fmu(
         str(fmu),
         start_time=start,
@@ -74,6 +82,7 @@ def main() -> int:
         output_interval=step,
         output=outputs,
         validate=validate,
+        step_finished=step_finished,
     )
     wall = time.perf_counter() - wall_start
 

@@ -39,6 +39,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bearing_runs import (  # noqa: E402
     DEFAULT_FMU, PAPER_DEFECT_POSITION, PAPER_DEFECT_WIDTH, ROOT, fault_line, simulate,
     steady_part)
+from fmu_pool import Progress  # noqa: E402
 
 RESULTS = ROOT / "results"
 STOP, DISCARD, INTERVAL = 1.1, 0.1, 1e-5
@@ -118,8 +119,10 @@ def main() -> int:
     cases = [(d, t) for t in (False, True) for d in DEFECTS]
     lines, cage = {}, {}
     started = time.perf_counter()
+    progress = Progress(len(cases), "paper cases")
     with ProcessPoolExecutor(max_workers=2) as pool:
         for case, result, seconds in pool.map(run, cases):
+            progress.update()
             line, path = figure(case, result)
             lost = bool(np.any(result["wheelRailContactLost"]))
             lines[case] = line
