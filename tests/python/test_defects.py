@@ -1,14 +1,19 @@
 """Fault signatures of local defects in the outer-ring acceleration (MODEL.md §6, §11).
 
-Runs the packaged FMU through fmpy: 1.1 s at 1 µs substeps, output every 10 µs (fs = 100 kHz),
-the first 0.1 s discarded; squared-envelope spectrum in the band chosen by the rule of
+Runs the packaged FMU through fmpy: 1.1 s (2.1 s for the weaker lines: the shaft modulation of
+the inner race and the compound fault) at 1 µs substeps, output every 10 µs (fs = 100 kHz), the
+first 0.1 s discarded; squared-envelope spectrum in the band chosen by the rule of
 ``examples/bearing_runs.py`` (the band where the expected line is most prominent); a line must
 lie within 1 % of its characteristic frequency and stand at least 5 times above the median of
 ±20 % around it. Defects sit in the load zone: outer race at its centre (π/2), inner race and
 roller wherever the shaft takes them. The same checks run for Table 1 at 1590 rpm and for a
 second, smaller bearing at 2100 rpm.
 
-The runs (9 FMU simulations) are shared between tests and made two at a time.
+The runs (10 FMU simulations) are shared between tests and made two at a time.
+
+The defect runs are chaotic (rollers rattle in and out of the defect): a 1-ulp change gives
+another realisation. The thresholds were checked on four realisations (roller 1 moved by
+k·1e-9 rad): the weakest statistic of each check stayed ≥ 1.4× its threshold.
 """
 
 from __future__ import annotations
@@ -19,7 +24,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 import pytest
 
-from bearing_runs import fault_line, line_in_band, simulate, steady_part
+from bearing_runs import PAPER_DEFECT_POSITION, fault_line, line_in_band, simulate, steady_part
 
 STOP = 1.1
 DISCARD = 0.1
@@ -27,10 +32,13 @@ SIGNAL = "outerRing.acceleration.z"
 OUTPUTS = (SIGNAL, "frequency.shaft", "frequency.cage", "frequency.outerRacePass",
            "frequency.innerRacePass", "frequency.rollerSpin")
 MIN_PROMINENCE = 5.0
-# Modulation lines (shaft harmonics, sidebands) and the inner line of a compound fault are
-# weaker; noise lines have a prominence of 1-2.
-MODULATION_PROMINENCE = 3.0
-WEAK_PROMINENCE = 2.5
+# The weaker of the two shaft harmonics and the inner line of a compound fault. The largest bin
+# near a frequency in pure noise has a prominence of about 2-2.6.
+WEAK_PROMINENCE = 4.0
+# The weaker shaft harmonic only has to be visible above the noise.
+HARMONIC_PROMINENCE = 3.0
+LONG_STOP = 2.1
+LONG_CASES = {("table1", "inner"), ("second", "inner"), ("table1", "compound"), ("table1", "outer_paper")}
 
 TABLE1 = {}
 SECOND = {
@@ -50,12 +58,17 @@ def defect(kind: str, bearing: str) -> dict:
         "outer": {"outerRaceDefect.width": w, "outerRaceDefect.angularPosition": math.pi / 2},
         "inner": {"innerRaceDefect.width": w},
         "roller": {"rollerDefect.width": w, "rollerDefect.roller": 1},
-        "compound": {"outerRaceDefect.width": w, "outerRaceDefect.angularPosition": math.pi / 2,
+        # The compound fault with the outer-race defect at the paper's position (0.783 rad, 45°
+        # from the load-zone centre), and that outer defect alone as its reference.
+        "outer_paper": {"outerRaceDefect.width": w,
+                        "outerRaceDefect.angularPosition": PAPER_DEFECT_POSITION},
+        "compound": {"outerRaceDefect.width": w,
+                     "outerRaceDefect.angularPosition": PAPER_DEFECT_POSITION,
                      "innerRaceDefect.width": w, "innerRaceDefect.angularPosition": 0.3},
     }[kind]
 
 
-CASES = [("table1", k) for k in ("healthy", "outer", "inner", "roller", "compound")] + [
+CASES = [("table1", k) for k in ("healthy", "outer", "inner", "roller", "compound", "outer_paper")] + [
     ("second", k) for k in ("healthy", "outer", "inner", "roller")]
 
 
@@ -64,7 +77,8 @@ def _run(case):
 
     bearing, kind = case
     start = {**BEARINGS[bearing], **defect(kind, bearing)}
-    result = simulate(FMU_PATH, start, STOP, 1e-5, OUTPUTS)
+    stop = LONG_STOP if case in LONG_CASES else STOP
+    result = simulate(FMU_PATH, start, stop, 1e-5, OUTPUTS)
     signal, fs = steady_part(result, SIGNAL, DISCARD)
     freqs = {name: float(result[name][-1]) for name in OUTPUTS[1:]}
     return case, signal, fs, freqs
@@ -113,10 +127,10 @@ def test_inner_race_defect_shows_f_i_with_shaft_modulation(runs, bearing):
               f"prominence {side.prominence:.1f}")
         assert abs(side.frequency - expected) < max(0.01 * expected, 0.5 * bin_width), label
         prominences[label] = side.prominence
-    assert prominences["f_i-f_w"] >= MODULATION_PROMINENCE
-    assert prominences["f_i+f_w"] >= MODULATION_PROMINENCE
+    assert prominences["f_i-f_w"] >= MIN_PROMINENCE
+    assert prominences["f_i+f_w"] >= MIN_PROMINENCE
     # The harmonics: both visible, the stronger one clearly.
-    assert min(prominences["f_w"], prominences["2f_w"]) >= WEAK_PROMINENCE
+    assert min(prominences["f_w"], prominences["2f_w"]) >= HARMONIC_PROMINENCE
     assert max(prominences["f_w"], prominences["2f_w"]) >= MIN_PROMINENCE
 
 
@@ -127,13 +141,13 @@ def test_roller_defect_shows_twice_the_roller_spin_frequency(runs, bearing):
 
 def test_compound_defect_shows_both_race_frequencies(runs):
     """Outer + inner race defect of the same width: the outer-race line dominates (its impacts
-    come at every roller pass under full load); the inner-race line is weaker but present: it
-    stands above its neighbourhood and well above what the outer defect alone gives there."""
+    come at every roller pass); the inner-race line is weaker but present: it stands above its
+    neighbourhood and well above what the outer defect alone gives there."""
     _check_line(runs, "table1", "compound", "frequency.outerRacePass")
     signal, fs, freqs = runs[("table1", "compound")]
     f_i = freqs["frequency.innerRacePass"]
     line = fault_line(signal, fs, f_i)
-    outer_only, _, _ = runs[("table1", "outer")]
+    outer_only, _, _ = runs[("table1", "outer_paper")]
     without = line_in_band(outer_only, fs, f_i, line.band)
     print(f"compound inner line {line.frequency:.3f} Hz, prominence {line.prominence:.1f}, "
           f"{line.amplitude / without.amplitude:.1f}x the outer-only level in {line.band}")
