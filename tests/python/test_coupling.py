@@ -198,7 +198,7 @@ def _rms_run(args):
         start.update({"supportStiffness": 1.0e6, "supportDamping": 1.0e4})
     if defect:
         start.update({"outerRaceDefect.width": 3.132e-3, "outerRaceDefect.angularPosition": math.pi / 2})
-    r = simulate_fmu(str(fmu_path), stop_time=0.3, output_interval=1e-5, start_values=start,
+    r = simulate_fmu(str(fmu_path), stop_time=0.6, output_interval=1e-5, start_values=start,
                      output=["outerRing.acceleration.z", "wheelRailForce", "wheelRailContactLost"],
                      validate=False)
     keep = r["time"] >= 0.05
@@ -207,7 +207,7 @@ def _rms_run(args):
 
 
 def test_track_irregularity_raises_the_vibration(fmu_path):
-    """RMS of outerRing.acceleration.z (0.05-0.3 s, 10 us samples), FMU alone, frame at rest,
+    """RMS of outerRing.acceleration.z (0.05-0.6 s, 10 us samples), FMU alone, frame at rest,
     smooth track vs germanLowDisturbance, healthy bearing and outer-race defect.
 
     On the paper's rigid support (Table 1, 2.5e9 N/m) the track raises the RMS strongly for both,
@@ -215,8 +215,10 @@ def test_track_irregularity_raises_the_vibration(fmu_path):
     with forces of many times P0 (MODEL.md §5): that is where the paper's strong coupling comes
     from. On a primary-suspension-like support (1e6 N/m, 1e4 N s/m) the wheel stays on the rail;
     the track still raises the healthy bearing's RMS by more than 10x, but an outer-race defect's
-    RMS (~500 m/s2, set by the defect impacts) changes by less than its own run-to-run
-    variability (measured over 0.1 s windows: +-10 %): the coupling is weak."""
+    RMS (~500 m/s2, set by the defect impacts) changes by less than its own variability: the
+    coupling is weak. Defect runs are chaotic; over four realisations (roller 1 moved by
+    k·1e-9 rad, k = 0..3) the rigid-support ratio track/smooth was 4.1-4.8 and the
+    primary-support ratio 0.93-1.10 over this window (0.3 s windows scattered twice as much)."""
     cases = [(fmu_path, support, track, defect)
              for support in ("table1", "primary") for defect in (False, True) for track in (1, 2)]
     # spawn, not fork: libcosim's threads in this process could leave a forked child deadlocked.
