@@ -83,7 +83,7 @@ profile:
 	valgrind --tool=callgrind --callgrind-out-file=results/callgrind.out \
 		--collect-atstart=no '--toggle-collect=*Model*advance*' \
 		$(BENCH_EXE) --profile-only
-	callgrind_annotate --inclusive=yes results/callgrind.out | head -40
+	callgrind_annotate --inclusive=yes results/callgrind.out | sed -n 1,40p
 
 # Instructions of doStep + GetReal through the C ABI vs Model::advance + outputs(), 1/10/100
 # substeps per doStep (2000 substeps each): overhead = (abi_loop − direct_loop) / doSteps.

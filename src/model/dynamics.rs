@@ -26,7 +26,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::contact::{damped_normal_force, hertz_energy, traction_coefficient};
+use super::contact::{ContactLaws, hertz_energy};
 use super::defects::{Defects, inner_race_angle, outer_race_angle, roller_angles};
 use super::error::ModelError;
 use super::frequencies::Frequencies;
@@ -139,8 +139,8 @@ pub struct Outputs {
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Constants {
     pub layout: RollerLayout,
-    pub contact_stiffness: f64,
-    pub contact_damping: f64,
+    /// Hertz stiffness, damping and traction of every contact (Eqs. 2, 4–6).
+    pub contact: ContactLaws,
     pub roller_radius: f64,
     pub roller_diameter: f64,
     pub inner_radius: f64,
@@ -174,8 +174,7 @@ impl Constants {
             layout: RollerLayout {
                 n: parameters.roller_count,
             },
-            contact_stiffness: derived.contact_stiffness,
-            contact_damping: parameters.contact_damping,
+            contact: ContactLaws::new(derived.contact_stiffness, parameters.contact_damping),
             roller_radius: derived.roller_radius,
             roller_diameter: parameters.roller_diameter,
             inner_radius: derived.inner_radius,
@@ -383,6 +382,206 @@ impl Default for Probe {
     }
 }
 
+/// Per-roller working arrays of one right-hand-side evaluation. The model owns one, so an
+/// evaluation neither allocates nor zeroes memory; every array is written (for rollers 0..N)
+/// before it is read in the same evaluation. One array per quantity, so that each pass below is
+/// a loop over contiguous memory without branches that the compiler can vectorize.
+#[derive(Debug, Clone)]
+pub(super) struct Scratch {
+    sin: [f64; MAX_ROLLERS],
+    cos: [f64; MAX_ROLLERS],
+    px: [f64; MAX_ROLLERS],
+    pz: [f64; MAX_ROLLERS],
+    vx: [f64; MAX_ROLLERS],
+    vz: [f64; MAX_ROLLERS],
+    /// Defect reductions δ_d and rates at the inner and outer contacts (Eqs. 14–24).
+    inner_reduction: [f64; MAX_ROLLERS],
+    inner_reduction_rate: [f64; MAX_ROLLERS],
+    outer_reduction: [f64; MAX_ROLLERS],
+    outer_reduction_rate: [f64; MAX_ROLLERS],
+    /// Normal loads of the race contacts [N].
+    inner_load: [f64; MAX_ROLLERS],
+    outer_load: [f64; MAX_ROLLERS],
+    /// Force of the race contacts on roller j [N] and its spin moment [N·m].
+    fy: [f64; MAX_ROLLERS],
+    fz: [f64; MAX_ROLLERS],
+    moment: [f64; MAX_ROLLERS],
+    /// Force of roller j on the inner ring and the torque about +X on it [N, N·m].
+    inner_fy: [f64; MAX_ROLLERS],
+    inner_fz: [f64; MAX_ROLLERS],
+    inner_torque: [f64; MAX_ROLLERS],
+    /// Force of roller j on the outer ring [N].
+    outer_fy: [f64; MAX_ROLLERS],
+    outer_fz: [f64; MAX_ROLLERS],
+    /// Roller–roller pair j (rollers j and j + 1, cyclic): force on roller j + 1 [N].
+    pair_fy: [f64; MAX_ROLLERS],
+    pair_fz: [f64; MAX_ROLLERS],
+}
+
+impl Scratch {
+    pub fn new() -> Self {
+        let z = [0.0; MAX_ROLLERS];
+        Scratch {
+            sin: z,
+            cos: z,
+            px: z,
+            pz: z,
+            vx: z,
+            vz: z,
+            inner_reduction: z,
+            inner_reduction_rate: z,
+            outer_reduction: z,
+            outer_reduction_rate: z,
+            inner_load: z,
+            outer_load: z,
+            fy: z,
+            fz: z,
+            moment: z,
+            inner_fy: z,
+            inner_fz: z,
+            inner_torque: z,
+            outer_fy: z,
+            outer_fz: z,
+            pair_fy: z,
+            pair_fz: z,
+        }
+    }
+}
+
+/// Normal load and traction force (along the contact tangent, on the roller) of one damped
+/// race contact with deflection `deflection` > 0, deflection rate `rate` and slip `slip`
+/// (Eqs. 2, 4–6).
+#[inline(always)]
+fn race_contact(c: &Constants, deflection: f64, rate: f64, slip: f64) -> (f64, f64) {
+    let load = c.contact.damped_normal_force(deflection, rate);
+    let ft = if c.traction {
+        c.contact.traction_coefficient(slip) * load
+    } else {
+        0.0
+    };
+    (load, ft)
+}
+
+/// Roller–roller contact between centres (x_j, z_j) and (x_k, z_k) with velocities (Eqs. 2, 4,
+/// MODEL.md §9): the force on roller k along the line of centres (its negative acts on j).
+/// Rollers farther apart than a diameter are told apart by the squared distance, without a
+/// square root (the comparison has a margin of 1e-12, so a touching pair is never missed).
+#[inline(always)]
+fn roller_pair(
+    c: &Constants,
+    (xj, zj): (f64, f64),
+    (xk, zk): (f64, f64),
+    (vxj, vzj): (f64, f64),
+    (vxk, vzk): (f64, f64),
+) -> (f64, f64) {
+    let (dx, dz) = (xk - xj, zk - zj);
+    let squared = dx * dx + dz * dz;
+    if squared >= c.roller_diameter * c.roller_diameter * (1.0 + 1e-12) {
+        return (0.0, 0.0);
+    }
+    let dist = squared.sqrt();
+    let (nx, nz) = (dx / dist, dz / dist);
+    let rate = -(nx * (vxk - vxj) + nz * (vzk - vzj));
+    let load = c
+        .contact
+        .damped_normal_force(c.roller_diameter - dist, rate);
+    (load * nx, load * nz)
+}
+
+/// Position and velocity (y, z, ẏ, ż) of the ring centres and the inner race surface speed.
+struct RingKinematics {
+    inner: [f64; 4],
+    outer: [f64; 4],
+    inner_surface_speed: f64,
+}
+
+/// The race contacts of all rollers (pass 4 of [`derivatives`]): loads, the forces and moment
+/// on each roller, and its forces (and torque) on the rings. Every output is its own `&mut`
+/// slice, so the compiler knows they do not overlap and vectorizes the loop.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn race_contacts(
+    c: &Constants,
+    rings: &RingKinematics,
+    [px, pz, vx, vz]: [&[f64]; 4],
+    spin_rate: &[f64],
+    [inner_reduction, inner_reduction_rate]: [&[f64]; 2],
+    [outer_reduction, outer_reduction_rate]: [&[f64]; 2],
+    [inner_load, outer_load]: [&mut [f64]; 2],
+    [fy, fz, moment]: [&mut [f64]; 3],
+    [inner_fy, inner_fz, inner_torque]: [&mut [f64]; 3],
+    [outer_fy, outer_fz]: [&mut [f64]; 2],
+) {
+    let [yr, zr, vyr, vzr] = rings.inner;
+    let [yo, zo, vyo, vzo] = rings.outer;
+    let n = px.len();
+    let (pz, vx, vz, spin_rate) = (&pz[..n], &vx[..n], &vz[..n], &spin_rate[..n]);
+    let (inner_reduction, inner_reduction_rate) =
+        (&inner_reduction[..n], &inner_reduction_rate[..n]);
+    let (outer_reduction, outer_reduction_rate) =
+        (&outer_reduction[..n], &outer_reduction_rate[..n]);
+    let (inner_load, outer_load) = (&mut inner_load[..n], &mut outer_load[..n]);
+    let (fy, fz, moment) = (&mut fy[..n], &mut fz[..n], &mut moment[..n]);
+    let (inner_fy, inner_fz, inner_torque) = (
+        &mut inner_fy[..n],
+        &mut inner_fz[..n],
+        &mut inner_torque[..n],
+    );
+    let (outer_fy, outer_fz) = (&mut outer_fy[..n], &mut outer_fz[..n]);
+    for j in 0..n {
+        let spin_rate = spin_rate[j];
+
+        // Inner race contact: in contact only within R_i + r_b − δ_d of the ring centre, which
+        // the squared distance tells without a square root (margin 1e-12).
+        let (dx, dz) = (px[j] - yr, pz[j] - zr);
+        let squared = dx * dx + dz * dz;
+        let reach = c.inner_radius + c.roller_radius - inner_reduction[j];
+        let (mut load_i, mut ft_i, mut fx_i, mut fz_i) = (0.0, 0.0, 0.0, 0.0);
+        if squared < reach * reach * (1.0 + 1e-12) {
+            let dist = squared.sqrt();
+            let deflection = c.inner_radius + c.roller_radius - dist - inner_reduction[j];
+            if deflection > 0.0 {
+                let (nx, nz) = (dx / dist, dz / dist);
+                let (tx, tz) = (-nz, nx);
+                let (rvx, rvz) = (vyr - vx[j], vzr - vz[j]);
+                // δ̇_i = −n·(ṗ − ċ_r) − dδ_d/dt
+                let rate = nx * rvx + nz * rvz - inner_reduction_rate[j];
+                let slip =
+                    tx * rvx + tz * rvz + rings.inner_surface_speed + spin_rate * c.roller_radius;
+                (load_i, ft_i) = race_contact(c, deflection, rate, slip);
+                (fx_i, fz_i) = (load_i * nx + ft_i * tx, load_i * nz + ft_i * tz);
+            }
+        }
+
+        // Outer race contact.
+        let (dx, dz) = (px[j] - yo, pz[j] - zo);
+        let dist = (dx * dx + dz * dz).sqrt();
+        let deflection = dist + c.roller_radius - c.outer_radius - outer_reduction[j];
+        let (mut load_o, mut ft_o, mut fx_o, mut fz_o) = (0.0, 0.0, 0.0, 0.0);
+        if deflection > 0.0 {
+            let (nx, nz) = (dx / dist, dz / dist);
+            let (tx, tz) = (-nz, nx);
+            let (rvx, rvz) = (vyo - vx[j], vzo - vz[j]);
+            // δ̇_o = n·(ṗ − ċ_o) − dδ_d/dt
+            let rate = -(nx * rvx + nz * rvz) - outer_reduction_rate[j];
+            let slip = tx * rvx + tz * rvz - spin_rate * c.roller_radius;
+            (load_o, ft_o) = race_contact(c, deflection, rate, slip);
+            (fx_o, fz_o) = (-load_o * nx + ft_o * tx, -load_o * nz + ft_o * tz);
+        }
+
+        inner_load[j] = load_i;
+        outer_load[j] = load_o;
+        fy[j] = fx_i + fx_o;
+        fz[j] = fz_i + fz_o;
+        moment[j] = -(c.roller_radius * ft_i) + c.roller_radius * ft_o;
+        inner_fy[j] = -fx_i;
+        inner_fz[j] = -fz_i;
+        inner_torque[j] = -(c.inner_radius * ft_i);
+        outer_fy[j] = -fx_o;
+        outer_fz[j] = -fz_o;
+    }
+}
+
 /// Right-hand side ẏ = f(y) of the equations of motion with inputs held (Eqs. 26–29).
 ///
 /// Per roller j (centre p = r e_r, velocity ṗ = ṙ e_r + r θ̇ e_θ):
@@ -401,6 +600,10 @@ impl Default for Probe {
 /// Rings (Eqs. 26–27 with the support attached to a moving frame, MODEL.md §5):
 /// m_o q̈_o = Σ F_(rollers→outer) − k_o (q_o − q_f) − c_o (q̇_o − q̇_f) − (0, m_o g + W);
 /// m_r q̈_r = Σ F_(rollers→inner) + (0, P − m_r g).
+///
+/// The work is done in passes over the rollers, each a branch-free loop over the arrays of
+/// [`Scratch`]; sums over rollers are taken afterwards in roller order.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn derivatives(
     c: &Constants,
     inputs: &Inputs,
@@ -408,7 +611,8 @@ pub(super) fn derivatives(
     y: &[f64],
     dy: &mut [f64],
     azimuths: Option<&AzimuthCache>,
-    mut probe: Option<&mut Probe>,
+    scratch: &mut Scratch,
+    probe: Option<&mut Probe>,
 ) {
     let layout = c.layout;
     let n = layout.n;
@@ -417,146 +621,159 @@ pub(super) fn derivatives(
     let omega_i = inputs.shaft_speed;
     let inner_surface_speed = omega_i * c.inner_radius;
 
-    let mut outer_force = [0.0f64; 2];
-    let mut inner_force = [0.0f64; 2];
-    let mut inner_torque = 0.0f64;
+    let rollers = &y[RING_STATES..layout.len()];
+    let (radius, rest) = rollers.split_at(n);
+    let (radial_rate, rest) = rest.split_at(n);
+    let (azimuth, rest) = rest.split_at(n);
+    let (orbital_rate, rest) = rest.split_at(n);
+    let (_spin, spin_rate) = rest.split_at(n);
 
-    // Roller centres and velocities, needed for the roller–roller contacts.
-    let mut px = [0.0f64; MAX_ROLLERS];
-    let mut pz = [0.0f64; MAX_ROLLERS];
-    let mut vx = [0.0f64; MAX_ROLLERS];
-    let mut vz = [0.0f64; MAX_ROLLERS];
-    let mut sin_t = [0.0f64; MAX_ROLLERS];
-    let mut cos_t = [0.0f64; MAX_ROLLERS];
-    // Contact forces on each roller (Cartesian) and spin moments.
-    let mut fy = [0.0f64; MAX_ROLLERS];
-    let mut fz = [0.0f64; MAX_ROLLERS];
-    let mut moment = [0.0f64; MAX_ROLLERS];
+    let Scratch {
+        sin,
+        cos,
+        px,
+        pz,
+        vx,
+        vz,
+        inner_reduction,
+        inner_reduction_rate,
+        outer_reduction,
+        outer_reduction_rate,
+        inner_load,
+        outer_load,
+        fy,
+        fz,
+        moment,
+        inner_fy,
+        inner_fz,
+        inner_torque,
+        outer_fy,
+        outer_fz,
+        pair_fy,
+        pair_fz,
+    } = scratch;
+    // Slices of exactly N values: indexing below 0..N needs no bounds check, which would keep
+    // the loops from vectorizing.
+    let sin = &mut sin[..n];
+    let cos = &mut cos[..n];
+    let px = &mut px[..n];
+    let pz = &mut pz[..n];
+    let vx = &mut vx[..n];
+    let vz = &mut vz[..n];
+    let inner_reduction = &mut inner_reduction[..n];
+    let inner_reduction_rate = &mut inner_reduction_rate[..n];
+    let outer_reduction = &mut outer_reduction[..n];
+    let outer_reduction_rate = &mut outer_reduction_rate[..n];
+    let inner_load = &mut inner_load[..n];
+    let outer_load = &mut outer_load[..n];
+    let fy = &mut fy[..n];
+    let fz = &mut fz[..n];
+    let moment = &mut moment[..n];
+    let inner_fy = &mut inner_fy[..n];
+    let inner_fz = &mut inner_fz[..n];
+    let inner_torque = &mut inner_torque[..n];
+    let outer_fy = &mut outer_fy[..n];
+    let outer_fz = &mut outer_fz[..n];
+    let pair_fy = &mut pair_fy[..n];
+    let pair_fz = &mut pair_fz[..n];
 
+    // Pass 1: sin θ, cos θ (from the step's cache when there is one).
     for j in 0..n {
-        let r = y[layout.radius(j)];
-        let rdot = y[layout.radial_rate(j)];
-        let theta = y[layout.azimuth(j)];
-        let (s, co) = match azimuths {
-            Some(cache) => cache.sin_cos(j, theta),
-            None => theta.sin_cos(),
+        (sin[j], cos[j]) = match azimuths {
+            Some(cache) => cache.sin_cos(j, azimuth[j]),
+            None => azimuth[j].sin_cos(),
         };
-        let thdot = y[layout.orbital_rate(j)];
-        sin_t[j] = s;
-        cos_t[j] = co;
+    }
+    // Pass 2: roller centres and velocities, ṗ = ṙ e_r + r θ̇ e_θ.
+    for j in 0..n {
+        let (r, rdot, thdot, s, co) = (radius[j], radial_rate[j], orbital_rate[j], sin[j], cos[j]);
         px[j] = r * co;
         pz[j] = r * s;
-        // ṗ = ṙ e_r + r θ̇ e_θ
         vx[j] = rdot * co - r * thdot * s;
         vz[j] = rdot * s + r * thdot * co;
     }
-
-    for j in 0..n {
-        let spin_rate = y[layout.spin_rate(j)];
-        let mut f = [0.0f64; 2];
-        let mut m = 0.0f64;
-
-        // Inner race contact.
-        let (dx, dz) = (px[j] - yr, pz[j] - zr);
-        let dist = (dx * dx + dz * dz).sqrt();
-        let (nx, nz) = (dx / dist, dz / dist);
-        let (reduction, reduction_rate) = inner_defect_reduction(c, y, j, omega_i);
-        let deflection = c.inner_radius + c.roller_radius - dist - reduction;
-        let mut inner_load = 0.0;
-        if deflection > 0.0 {
-            let (rvx, rvz) = (vyr - vx[j], vzr - vz[j]);
-            // δ̇_i = −n·(ṗ − ċ_r) − dδ_d/dt
-            let rate = nx * rvx + nz * rvz - reduction_rate;
-            let load =
-                damped_normal_force(c.contact_stiffness, c.contact_damping, deflection, rate);
-            inner_load = load;
-            let (tx, tz) = (-nz, nx);
-            let mut ft = 0.0;
-            if c.traction {
-                let slip = tx * rvx + tz * rvz + inner_surface_speed + spin_rate * c.roller_radius;
-                ft = traction_coefficient(slip) * load;
-            }
-            let fx_c = load * nx + ft * tx;
-            let fz_c = load * nz + ft * tz;
-            f[0] += fx_c;
-            f[1] += fz_c;
-            m -= c.roller_radius * ft;
-            inner_force[0] -= fx_c;
-            inner_force[1] -= fz_c;
-            inner_torque -= c.inner_radius * ft;
-        }
-
-        // Outer race contact.
-        let (dx, dz) = (px[j] - yo, pz[j] - zo);
-        let dist = (dx * dx + dz * dz).sqrt();
-        let (nx, nz) = (dx / dist, dz / dist);
-        let (reduction, reduction_rate) = outer_defect_reduction(c, y, j);
-        let deflection = dist + c.roller_radius - c.outer_radius - reduction;
-        let mut outer_load = 0.0;
-        if deflection > 0.0 {
-            let (rvx, rvz) = (vyo - vx[j], vzo - vz[j]);
-            // δ̇_o = n·(ṗ − ċ_o) − dδ_d/dt
-            let rate = -(nx * rvx + nz * rvz) - reduction_rate;
-            let load =
-                damped_normal_force(c.contact_stiffness, c.contact_damping, deflection, rate);
-            outer_load = load;
-            let (tx, tz) = (-nz, nx);
-            let mut ft = 0.0;
-            if c.traction {
-                let slip = tx * rvx + tz * rvz - spin_rate * c.roller_radius;
-                ft = traction_coefficient(slip) * load;
-            }
-            let fx_c = -load * nx + ft * tx;
-            let fz_c = -load * nz + ft * tz;
-            f[0] += fx_c;
-            f[1] += fz_c;
-            m += c.roller_radius * ft;
-            outer_force[0] -= fx_c;
-            outer_force[1] -= fz_c;
-        }
-
-        fy[j] += f[0];
-        fz[j] += f[1];
-        moment[j] = m;
-        if let Some(p) = probe.as_deref_mut() {
-            p.inner_load[j] = inner_load;
-            p.outer_load[j] = outer_load;
+    // Pass 3: defect reductions (zero without defects).
+    if c.defects == Defects::default() {
+        inner_reduction.fill(0.0);
+        inner_reduction_rate.fill(0.0);
+        outer_reduction.fill(0.0);
+        outer_reduction_rate.fill(0.0);
+    } else {
+        for j in 0..n {
+            (inner_reduction[j], inner_reduction_rate[j]) =
+                inner_defect_reduction(c, y, j, omega_i);
+            (outer_reduction[j], outer_reduction_rate[j]) = outer_defect_reduction(c, y, j);
         }
     }
-
-    // Roller–roller contact between neighbours j and j + 1 (cyclic).
-    let mut minimum_gap = f64::INFINITY;
-    for j in 0..n {
-        let k = if j + 1 == n { 0 } else { j + 1 };
-        let (dx, dz) = (px[k] - px[j], pz[k] - pz[j]);
-        let dist = (dx * dx + dz * dz).sqrt();
-        let gap = dist - c.roller_diameter;
-        minimum_gap = minimum_gap.min(gap);
-        if gap < 0.0 {
-            let (nx, nz) = (dx / dist, dz / dist);
-            let rate = -(nx * (vx[k] - vx[j]) + nz * (vz[k] - vz[j]));
-            let load = damped_normal_force(c.contact_stiffness, c.contact_damping, -gap, rate);
-            fy[j] -= load * nx;
-            fz[j] -= load * nz;
-            fy[k] += load * nx;
-            fz[k] += load * nz;
-        }
+    // Pass 4: race contacts.
+    race_contacts(
+        c,
+        &RingKinematics {
+            inner: [yr, zr, vyr, vzr],
+            outer: [yo, zo, vyo, vzo],
+            inner_surface_speed,
+        },
+        [px, pz, vx, vz],
+        spin_rate,
+        [inner_reduction, inner_reduction_rate],
+        [outer_reduction, outer_reduction_rate],
+        [inner_load, outer_load],
+        [fy, fz, moment],
+        [inner_fy, inner_fz, inner_torque],
+        [outer_fy, outer_fz],
+    );
+    // Pass 5: roller–roller contact between neighbours j and j + 1 (cyclic).
+    for j in 0..n - 1 {
+        (pair_fy[j], pair_fz[j]) = roller_pair(
+            c,
+            (px[j], pz[j]),
+            (px[j + 1], pz[j + 1]),
+            (vx[j], vz[j]),
+            (vx[j + 1], vz[j + 1]),
+        );
+    }
+    (pair_fy[n - 1], pair_fz[n - 1]) = roller_pair(
+        c,
+        (px[n - 1], pz[n - 1]),
+        (px[0], pz[0]),
+        (vx[n - 1], vz[n - 1]),
+        (vx[0], vz[0]),
+    );
+    fy[0] = fy[0] - pair_fy[0] + pair_fy[n - 1];
+    fz[0] = fz[0] - pair_fz[0] + pair_fz[n - 1];
+    for j in 1..n {
+        fy[j] = fy[j] + pair_fy[j - 1] - pair_fy[j];
+        fz[j] = fz[j] + pair_fz[j - 1] - pair_fz[j];
     }
 
     // Roller equations of motion (Eqs. 28–29).
+    let (d_radius, rest) = dy[RING_STATES..layout.len()].split_at_mut(n);
+    let (d_radial_rate, rest) = rest.split_at_mut(n);
+    let (d_azimuth, rest) = rest.split_at_mut(n);
+    let (d_orbital_rate, rest) = rest.split_at_mut(n);
+    let (d_spin, d_spin_rate) = rest.split_at_mut(n);
     for j in 0..n {
-        let r = y[layout.radius(j)];
-        let rdot = y[layout.radial_rate(j)];
-        let thdot = y[layout.orbital_rate(j)];
-        let (s, co) = (sin_t[j], cos_t[j]);
+        let (r, rdot, thdot, s, co) = (radius[j], radial_rate[j], orbital_rate[j], sin[j], cos[j]);
         let f_r = fy[j] * co + fz[j] * s;
         let f_t = -fy[j] * s + fz[j] * co;
-        dy[layout.radius(j)] = rdot;
-        dy[layout.radial_rate(j)] = r * thdot * thdot + f_r / c.roller_mass - GRAVITY * s;
-        dy[layout.azimuth(j)] = thdot;
-        dy[layout.orbital_rate(j)] = (f_t / c.roller_mass - GRAVITY * co - 2.0 * rdot * thdot) / r;
-        dy[layout.spin(j)] = y[layout.spin_rate(j)];
-        dy[layout.spin_rate(j)] = moment[j] / c.roller_inertia;
+        d_radius[j] = rdot;
+        d_radial_rate[j] = r * thdot * thdot + f_r / c.roller_mass - GRAVITY * s;
+        d_azimuth[j] = thdot;
+        d_orbital_rate[j] = (f_t / c.roller_mass - GRAVITY * co - 2.0 * rdot * thdot) / r;
+        d_spin[j] = spin_rate[j];
+        d_spin_rate[j] = moment[j] / c.roller_inertia;
+    }
+
+    // Ring loads: sums over the rollers, in roller order.
+    let mut outer_force = [0.0f64; 2];
+    let mut inner_force = [0.0f64; 2];
+    let mut torque = 0.0f64;
+    for j in 0..n {
+        inner_force[0] += inner_fy[j];
+        inner_force[1] += inner_fz[j];
+        torque += inner_torque[j];
+        outer_force[0] += outer_fy[j];
+        outer_force[1] += outer_fz[j];
     }
 
     // Support (Eq. 26 with the frame of MODEL.md §5) and wheel–rail force (Eq. 13).
@@ -580,11 +797,19 @@ pub(super) fn derivatives(
     dy[DISTANCE] = omega_i * c.wheel_radius;
 
     if let Some(p) = probe {
+        p.inner_load[..n].copy_from_slice(inner_load);
+        p.outer_load[..n].copy_from_slice(outer_load);
         p.wheel_rail_force = wheel_rail;
         p.wheel_rail_bracket = bracket;
         p.support_force = support;
-        p.friction_torque = -inner_torque;
-        p.minimum_roller_gap = minimum_gap;
+        p.friction_torque = -torque;
+        p.minimum_roller_gap = (0..n)
+            .map(|j| {
+                let k = (j + 1) % n;
+                let (dx, dz) = (px[k] - px[j], pz[k] - pz[j]);
+                (dx * dx + dz * dz).sqrt() - c.roller_diameter
+            })
+            .fold(f64::INFINITY, f64::min);
     }
 }
 
@@ -618,6 +843,7 @@ pub struct Model {
     contact_lost_in_last_step: bool,
     work: Rk4Workspace,
     azimuths: AzimuthCache,
+    scratch: Box<Scratch>,
     backup: Vec<f64>,
 }
 
@@ -642,6 +868,7 @@ impl Model {
             contact_lost_in_last_step: false,
             work: Rk4Workspace::new(len),
             azimuths: AzimuthCache::new(),
+            scratch: Box::new(Scratch::new()),
             backup: vec![0.0; len],
         };
         model.settle()?;
@@ -746,12 +973,22 @@ impl Model {
             state,
             work,
             azimuths,
+            scratch,
             ..
         } = self;
         let n = constants.layout.n;
         azimuths.refresh(&state[constants.layout.azimuth(0)..constants.layout.azimuth(0) + n]);
         rk4_step(state, h, work, |y, dy| {
-            derivatives(constants, inputs, *reference_z, y, dy, Some(azimuths), None)
+            derivatives(
+                constants,
+                inputs,
+                *reference_z,
+                y,
+                dy,
+                Some(azimuths),
+                scratch,
+                None,
+            )
         });
         self.rhs_evaluations += 4;
         let (_, bracket) = self
@@ -813,6 +1050,7 @@ impl Model {
             &self.state,
             &mut dy[..c.layout.len()],
             None,
+            &mut Scratch::new(),
             Some(&mut probe),
         );
         let y = &self.state;
@@ -897,12 +1135,12 @@ impl Model {
             let d_o = ((p[j][0] - y[OUTER_Y]).powi(2) + (p[j][1] - y[OUTER_Z]).powi(2)).sqrt()
                 + c.roller_radius
                 - c.outer_radius;
-            e += hertz_energy(c.contact_stiffness, di) + hertz_energy(c.contact_stiffness, d_o);
+            e += hertz_energy(c.contact.stiffness, di) + hertz_energy(c.contact.stiffness, d_o);
         }
         for j in 0..l.n {
             let k = (j + 1) % l.n;
             let dist = ((p[k][0] - p[j][0]).powi(2) + (p[k][1] - p[j][1]).powi(2)).sqrt();
-            e += hertz_energy(c.contact_stiffness, c.roller_diameter - dist);
+            e += hertz_energy(c.contact.stiffness, c.roller_diameter - dist);
         }
         e
     }
@@ -955,6 +1193,7 @@ impl Model {
             contact_lost_in_last_step: snapshot.contact_lost_in_last_step,
             work: Rk4Workspace::new(len),
             azimuths: AzimuthCache::new(),
+            scratch: Box::new(Scratch::new()),
             backup: vec![0.0; len],
         })
     }

@@ -17,7 +17,6 @@
 
 use nalgebra::{Matrix4, Vector4};
 
-use super::contact::hertz_load;
 use super::defects::{inner_race_angle, outer_race_angle, roller_angles};
 use super::dynamics::{
     Constants, INNER_VZ, INNER_Y, INNER_Z, Model, OUTER_VZ, OUTER_Y, OUTER_Z, RING_STATES,
@@ -54,14 +53,12 @@ fn roller_contacts(
     };
     let (di, ni) = normal(inner_centre);
     let (d_o, no) = normal(outer_centre);
-    let qi = hertz_load(
-        c.contact_stiffness,
-        c.inner_radius + c.roller_radius - di - roller.inner_reduction,
-    );
-    let qo = hertz_load(
-        c.contact_stiffness,
-        d_o + c.roller_radius - c.outer_radius - roller.outer_reduction,
-    );
+    let qi = c
+        .contact
+        .load(c.inner_radius + c.roller_radius - di - roller.inner_reduction);
+    let qo = c
+        .contact
+        .load(d_o + c.roller_radius - c.outer_radius - roller.outer_reduction);
     let f = [qi * ni[0] - qo * no[0], qi * ni[1] - qo * no[1]];
     RollerContacts {
         radial_force: f[0] * co + f[1] * s + centrifugal - c.roller_mass * GRAVITY * s,
@@ -205,7 +202,7 @@ impl Model {
         let radial_load = (p0 - c.inner_mass * GRAVITY).abs();
         let q_max = 4.08 * radial_load / n as f64;
         let approach =
-            2.0 * (q_max / c.contact_stiffness).powf(0.9) + 0.5 * self.derived.radial_clearance;
+            2.0 * (q_max / c.contact.stiffness).powf(0.9) + 0.5 * self.derived.radial_clearance;
         let mut x = Vector4::new(
             inputs.frame_displacement[0],
             support_z,

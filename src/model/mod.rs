@@ -10,6 +10,7 @@ mod defects;
 mod dynamics;
 mod equilibrium;
 mod error;
+mod fastmath;
 mod frequencies;
 mod integrator;
 mod parameters;
