@@ -310,41 +310,52 @@ fn outer_defect_reduction(c: &Constants, y: &[f64], j: usize) -> (f64, f64) {
     total
 }
 
-/// sin θ_j and cos θ_j of the state at the start of an RK4 step, so that the four stages need
-/// no trigonometric call: a stage angle differs from it by |Δ| = O(h θ̇) ≈ 1e-4 rad, and
-/// sin(θ + Δ) = sin θ cos Δ + cos θ sin Δ with cos Δ, sin Δ from their Taylor series to Δ⁴, Δ⁵
-/// (remainders Δ⁶/720, Δ⁷/5040 < 2e-21 for |Δ| ≤ 1e-3, far below one ulp); beyond 1e-3 rad the
-/// direct `sin_cos` is used. The physics is unchanged; results agree to round-off.
+/// sin θ_j and cos θ_j without a trigonometric call per stage: each roller's angle is anchored
+/// at the nearest multiple a_j of 2^-10 rad, whose sine and cosine are cached, and
+/// sin(a + Δ) = sin a cos Δ + cos a sin Δ with cos Δ, sin Δ from their Taylor series to Δ⁴, Δ⁵
+/// (remainders Δ⁶/720, Δ⁷/5040 < 2e-21 for |Δ| ≤ 1e-3, far below one ulp). An anchor moves
+/// about every ten 1 µs substeps at 2100 rpm, so `sin_cos` runs for one roller in ten. Beyond
+/// |Δ| = 1e-3 rad the direct `sin_cos` is used. The anchors are a function of the state at the
+/// step's start, so results do not depend on the history of the cache (a restored model
+/// continues bit-identically). The physics is unchanged; results agree to round-off.
 #[derive(Debug, Clone)]
 pub(super) struct AzimuthCache {
-    theta: [f64; MAX_ROLLERS],
+    anchor: [f64; MAX_ROLLERS],
     sin: [f64; MAX_ROLLERS],
     cos: [f64; MAX_ROLLERS],
 }
 
+/// Spacing of the anchors of [`AzimuthCache`]: 2^-10 rad (a power of two, so anchoring is exact).
+const ANCHOR_SPACING: f64 = 1.0 / 1024.0;
+
 impl AzimuthCache {
     pub fn new() -> Self {
         AzimuthCache {
-            theta: [0.0; MAX_ROLLERS],
+            anchor: [f64::NAN; MAX_ROLLERS],
             sin: [0.0; MAX_ROLLERS],
             cos: [1.0; MAX_ROLLERS],
         }
     }
 
-    /// Caches sin and cos of the orbital angles `theta`.
+    /// Anchors the orbital angles `theta` of the step's start, computing sin and cos of the
+    /// anchors that moved.
     pub fn refresh(&mut self, theta: &[f64]) {
         for (j, &t) in theta.iter().enumerate() {
-            let (s, c) = t.sin_cos();
-            self.theta[j] = t;
-            self.sin[j] = s;
-            self.cos[j] = c;
+            let anchor = (t * (1.0 / ANCHOR_SPACING)).round() * ANCHOR_SPACING;
+            // NaN never equals itself: a new cache computes every anchor.
+            if anchor != self.anchor[j] {
+                let (s, c) = anchor.sin_cos();
+                self.anchor[j] = anchor;
+                self.sin[j] = s;
+                self.cos[j] = c;
+            }
         }
     }
 
     /// (sin θ, cos θ) of roller `j` at angle `theta`.
     #[inline]
     pub fn sin_cos(&self, j: usize, theta: f64) -> (f64, f64) {
-        let d = theta - self.theta[j];
+        let d = theta - self.anchor[j];
         if d.abs() > 1e-3 {
             return theta.sin_cos();
         }
@@ -480,7 +491,8 @@ fn roller_pair(
         return (0.0, 0.0);
     }
     let dist = squared.sqrt();
-    let (nx, nz) = (dx / dist, dz / dist);
+    let inverse = 1.0 / dist;
+    let (nx, nz) = (dx * inverse, dz * inverse);
     let rate = -(nx * (vxk - vxj) + nz * (vzk - vzj));
     let load = c
         .contact
@@ -541,7 +553,8 @@ fn race_contacts(
             let dist = squared.sqrt();
             let deflection = c.inner_radius + c.roller_radius - dist - inner_reduction[j];
             if deflection > 0.0 {
-                let (nx, nz) = (dx / dist, dz / dist);
+                let inverse = 1.0 / dist;
+                let (nx, nz) = (dx * inverse, dz * inverse);
                 let (tx, tz) = (-nz, nx);
                 let (rvx, rvz) = (vyr - vx[j], vzr - vz[j]);
                 // δ̇_i = −n·(ṗ − ċ_r) − dδ_d/dt
@@ -559,7 +572,8 @@ fn race_contacts(
         let deflection = dist + c.roller_radius - c.outer_radius - outer_reduction[j];
         let (mut load_o, mut ft_o, mut fx_o, mut fz_o) = (0.0, 0.0, 0.0, 0.0);
         if deflection > 0.0 {
-            let (nx, nz) = (dx / dist, dz / dist);
+            let inverse = 1.0 / dist;
+            let (nx, nz) = (dx * inverse, dz * inverse);
             let (tx, tz) = (-nz, nx);
             let (rvx, rvz) = (vyo - vx[j], vzo - vz[j]);
             // δ̇_o = n·(ṗ − ċ_o) − dδ_d/dt
@@ -693,12 +707,9 @@ pub(super) fn derivatives(
         vz[j] = rdot * s + r * thdot * co;
     }
     // Pass 3: defect reductions (zero without defects).
-    if c.defects == Defects::default() {
-        inner_reduction.fill(0.0);
-        inner_reduction_rate.fill(0.0);
-        outer_reduction.fill(0.0);
-        outer_reduction_rate.fill(0.0);
-    } else {
+    // Without defects the arrays keep the zeros of `Scratch::new` (a model's defects never
+    // change, and each model has its own scratch).
+    if c.defects != Defects::default() {
         for j in 0..n {
             (inner_reduction[j], inner_reduction_rate[j]) =
                 inner_defect_reduction(c, y, j, omega_i);
@@ -752,16 +763,18 @@ pub(super) fn derivatives(
     let (d_azimuth, rest) = rest.split_at_mut(n);
     let (d_orbital_rate, rest) = rest.split_at_mut(n);
     let (d_spin, d_spin_rate) = rest.split_at_mut(n);
+    // Multiplications by 1/m_b and 1/I_b: a division costs several multiplications' time.
+    let (inverse_mass, inverse_inertia) = (1.0 / c.roller_mass, 1.0 / c.roller_inertia);
     for j in 0..n {
         let (r, rdot, thdot, s, co) = (radius[j], radial_rate[j], orbital_rate[j], sin[j], cos[j]);
         let f_r = fy[j] * co + fz[j] * s;
         let f_t = -fy[j] * s + fz[j] * co;
         d_radius[j] = rdot;
-        d_radial_rate[j] = r * thdot * thdot + f_r / c.roller_mass - GRAVITY * s;
+        d_radial_rate[j] = r * thdot * thdot + f_r * inverse_mass - GRAVITY * s;
         d_azimuth[j] = thdot;
-        d_orbital_rate[j] = (f_t / c.roller_mass - GRAVITY * co - 2.0 * rdot * thdot) / r;
+        d_orbital_rate[j] = (f_t * inverse_mass - GRAVITY * co - 2.0 * rdot * thdot) / r;
         d_spin[j] = spin_rate[j];
-        d_spin_rate[j] = moment[j] / c.roller_inertia;
+        d_spin_rate[j] = moment[j] * inverse_inertia;
     }
 
     // Ring loads: sums over the rollers, in roller order.
@@ -1196,5 +1209,41 @@ impl Model {
             scratch: Box::new(Scratch::new()),
             backup: vec![0.0; len],
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The cached sine and cosine agree with libm to 2 ulp wherever a stage angle can fall, and
+    /// depend only on the angle at the step's start, not on what the cache held before.
+    #[test]
+    fn azimuth_cache_is_exact_and_history_free() {
+        let mut worst = 0.0f64;
+        let mut seasoned = AzimuthCache::new();
+        for k in 0..200_000 {
+            let start = -7.0 + k as f64 * 7.3e-5; // an unwrapped angle, crossing anchors
+            let stage = start + 4.9e-4 * ((k % 7) as f64 - 3.0) / 3.0;
+            seasoned.refresh(&[start]);
+            let mut fresh = AzimuthCache::new();
+            fresh.refresh(&[start]);
+            let (s, c) = seasoned.sin_cos(0, stage);
+            assert_eq!(
+                (s, c),
+                fresh.sin_cos(0, stage),
+                "history changed the result at {start}"
+            );
+            let (s_ref, c_ref) = stage.sin_cos();
+            worst = worst.max((s - s_ref).abs()).max((c - c_ref).abs());
+        }
+        assert!(
+            worst <= 2.0 * f64::EPSILON,
+            "sin/cos differ from libm by {worst:e}"
+        );
+        // Far from the anchor the direct sin_cos is used.
+        let mut cache = AzimuthCache::new();
+        cache.refresh(&[1.0]);
+        assert_eq!(cache.sin_cos(0, 1.1), 1.1f64.sin_cos());
     }
 }

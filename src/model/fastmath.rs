@@ -17,14 +17,16 @@ const EXPONENT_BIAS: i64 = 1023;
 /// sits in the low bits of the sum.
 const ROUNDING_SHIFT: f64 = 6_755_399_441_055_744.0;
 
-/// Tables for [`FastMath::ten_ninths_power`] and [`FastMath::exp`], made once per model.
+/// Tables for [`FastMath::ten_ninths_power`] and [`FastMath::exp`], made once per model
+/// (17 KiB).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FastMath {
     /// c_i^(1/9) and 1/c_i at the centres c_i = 1 + (i + ½)/64 of the mantissa intervals.
     ninth_root_of_centre: [f64; TABLE_SIZE],
     inverse_centre: [f64; TABLE_SIZE],
-    /// 2^(s/9) for s = 0..8.
-    ninth_root_of_two_power: [f64; 9],
+    /// 2^(e/9) for every biased exponent e + 1023 = 1..2046 of a normal double (index 0 and
+    /// 2047 unused): exactly 2^q times a correctly rounded 2^(s/9), e = 9q + s.
+    ninth_root_of_exponent: Box<[f64; 2048]>,
     /// 2^(i/64) for i = 0..63.
     two_power: [f64; TABLE_SIZE],
 }
@@ -57,43 +59,52 @@ impl Default for FastMath {
 impl FastMath {
     pub fn new() -> Self {
         let centre = |i: usize| 1.0 + (i as f64 + 0.5) / TABLE_SIZE as f64;
+        let mut ninth_root_of_exponent = Box::new([0.0; 2048]);
+        for (biased, value) in ninth_root_of_exponent
+            .iter_mut()
+            .enumerate()
+            .take(2047)
+            .skip(1)
+        {
+            let e = biased as i64 - EXPONENT_BIAS;
+            let (q, s) = (e.div_euclid(9), e.rem_euclid(9));
+            *value = (s as f64 / 9.0).exp2() * (q as f64).exp2();
+        }
         FastMath {
             ninth_root_of_centre: std::array::from_fn(|i| centre(i).powf(1.0 / 9.0)),
             inverse_centre: std::array::from_fn(|i| 1.0 / centre(i)),
-            ninth_root_of_two_power: std::array::from_fn(|s| (s as f64 / 9.0).exp2()),
+            ninth_root_of_exponent,
             two_power: std::array::from_fn(|i| (i as f64 / TABLE_SIZE as f64).exp2()),
         }
     }
 
     /// δ^(10/9) for δ > 0, else 0 (the Hertz line-contact exponent, Eq. 2).
     ///
-    /// δ = 2^e m, m ∈ [1, 2): δ^(1/9) = 2^q 2^(s/9) c^(1/9) (1 + r)^(1/9) with e = 9q + s,
-    /// c the nearest table centre and r = m/c − 1, |r| < 1/128, by its binomial series to r^7
-    /// (remainder below 1e-17). Subnormal δ (below 2.2e-308 m) gives 0.
+    /// δ = 2^e m, m ∈ [1, 2): δ^(1/9) = 2^(e/9) c^(1/9) (1 + r)^(1/9) with 2^(e/9) from a table
+    /// over all exponents, c the nearest of 64 table centres and r = m/c − 1, |r| < 1/128, by
+    /// its binomial series to r^7 (remainder below 1e-17). Subnormal δ (below 2.2e-308 m) and
+    /// NaN give 0.
     #[inline]
     pub fn ten_ninths_power(&self, deflection: f64) -> f64 {
-        if deflection.is_nan() || deflection < f64::MIN_POSITIVE {
-            return 0.0;
+        if deflection >= f64::MIN_POSITIVE {
+            let bits = deflection.to_bits();
+            let biased_exponent = (bits >> MANTISSA_BITS) as usize & 2047;
+            let index = ((bits >> (MANTISSA_BITS - TABLE_BITS)) as usize) & (TABLE_SIZE - 1);
+            let m = f64::from_bits((bits & MANTISSA_MASK) | 1.0f64.to_bits());
+            let r = m * self.inverse_centre[index] - 1.0;
+            let a = NINTH_ROOT_SERIES;
+            let p = a[6];
+            let p = p * r + a[5];
+            let p = p * r + a[4];
+            let p = p * r + a[3];
+            let p = p * r + a[2];
+            let p = p * r + a[1];
+            let p = p * r + a[0];
+            let root_m = self.ninth_root_of_centre[index] * (1.0 + p * r);
+            deflection * (root_m * self.ninth_root_of_exponent[biased_exponent])
+        } else {
+            0.0
         }
-        let bits = deflection.to_bits();
-        let exponent = (bits >> MANTISSA_BITS) as i64 - EXPONENT_BIAS;
-        let index = ((bits >> (MANTISSA_BITS - TABLE_BITS)) as usize) & (TABLE_SIZE - 1);
-        let m = f64::from_bits((bits & MANTISSA_MASK) | 1.0f64.to_bits());
-        let centre = 1.0 + (index as f64 + 0.5) / TABLE_SIZE as f64;
-        let r = (m - centre) * self.inverse_centre[index];
-        let a = NINTH_ROOT_SERIES;
-        let p = a[6];
-        let p = p * r + a[5];
-        let p = p * r + a[4];
-        let p = p * r + a[3];
-        let p = p * r + a[2];
-        let p = p * r + a[1];
-        let p = p * r + a[0];
-        let root_m = self.ninth_root_of_centre[index] * (1.0 + p * r);
-        let q = exponent.div_euclid(9);
-        let s = exponent.rem_euclid(9) as usize;
-        let two_q = f64::from_bits(((q + EXPONENT_BIAS) as u64) << MANTISSA_BITS);
-        deflection * (root_m * (self.ninth_root_of_two_power[s] * two_q))
     }
 
     /// e^x for x ≤ 0 (the traction law's e^(−C v)); below −708 the result is e^(−708) ≈ 3e-308.

@@ -50,8 +50,9 @@ where
     }
     f(stage, k4);
     let sixth = h / 6.0;
-    for (i, y) in y.iter_mut().enumerate() {
-        *y += sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    let slopes = k1.iter().zip(k2.iter()).zip(k3.iter()).zip(k4.iter());
+    for (y, (((&k1, &k2), &k3), &k4)) in y.iter_mut().zip(slopes) {
+        *y += sixth * (k1 + 2.0 * (k2 + k3) + k4);
     }
 }
 
