@@ -82,8 +82,12 @@ profile:
 	mkdir -p results
 	valgrind --tool=callgrind --callgrind-out-file=results/callgrind.out \
 		--collect-atstart=no '--toggle-collect=*Model*advance*' \
-		$(BENCH_EXE) --profile-only
-	callgrind_annotate --inclusive=yes results/callgrind.out | sed -n 1,40p
+		$(BENCH_EXE) --profile-only 2>&1 | tee results/callgrind.log
+	callgrind_annotate results/callgrind.out | sed -n 1,40p
+	@awk '/RHS evaluations/ { for (i = 1; i < NF; i++) if ($$(i+1) == "RHS") rhs = $$i } \
+		/Collected :/ { ir = $$NF } \
+		END { if (rhs > 0) printf "== %.0f instructions per right-hand side (%d evaluations)\n", ir / rhs, rhs }' \
+		results/callgrind.log
 
 # Instructions of doStep + GetReal through the C ABI vs Model::advance + outputs(), 1/10/100
 # substeps per doStep (2000 substeps each): overhead = (abi_loop − direct_loop) / doSteps.

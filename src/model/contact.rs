@@ -1,9 +1,9 @@
 //! Contact laws: Hertz line contact (Eq. 2), contact damping (Eq. 4, clamped), traction (Eqs. 5–6).
 //!
 //! δ^(10/9) and e^x come from [`FastMath`]'s tables (within 3 ulp of exact; see there), which
-//! is why the laws are methods of [`ContactLaws`], made once per model.
+//! is why the laws are methods of [`ContactLaws`].
 
-use super::fastmath::FastMath;
+use super::fastmath::{FastMath, tables};
 
 /// Coefficients of the traction law k(v) = (A + B v) e^(−C v) + D, v = |slip| in m/s (Eq. 6).
 const TRACTION_A: f64 = -0.04;
@@ -17,7 +17,7 @@ const TRACTION_D: f64 = 0.04;
 pub struct ContactLaws {
     pub stiffness: f64,
     pub damping: f64,
-    math: FastMath,
+    math: &'static FastMath,
 }
 
 impl ContactLaws {
@@ -25,7 +25,7 @@ impl ContactLaws {
         ContactLaws {
             stiffness,
             damping,
-            math: FastMath::new(),
+            math: tables(),
         }
     }
 

@@ -17,16 +17,17 @@ const EXPONENT_BIAS: i64 = 1023;
 /// sits in the low bits of the sum.
 const ROUNDING_SHIFT: f64 = 6_755_399_441_055_744.0;
 
-/// Tables for [`FastMath::ten_ninths_power`] and [`FastMath::exp`], made once per model
-/// (17 KiB).
-#[derive(Debug, Clone, PartialEq)]
+/// Tables for [`FastMath::ten_ninths_power`] and [`FastMath::exp`] (17 KiB), made once per
+/// process by [`tables`] and shared by all models (static memory, not heap: nothing to free when
+/// the FMU is unloaded).
+#[derive(Clone, PartialEq)]
 pub struct FastMath {
     /// c_i^(1/9) and 1/c_i at the centres c_i = 1 + (i + ½)/64 of the mantissa intervals.
     ninth_root_of_centre: [f64; TABLE_SIZE],
     inverse_centre: [f64; TABLE_SIZE],
     /// 2^(e/9) for every biased exponent e + 1023 = 1..2046 of a normal double (index 0 and
     /// 2047 unused): exactly 2^q times a correctly rounded 2^(s/9), e = 9q + s.
-    ninth_root_of_exponent: Box<[f64; 2048]>,
+    ninth_root_of_exponent: [f64; 2048],
     /// 2^(i/64) for i = 0..63.
     two_power: [f64; TABLE_SIZE],
 }
@@ -50,16 +51,22 @@ const NINTH_ROOT_SERIES: [f64; 7] = {
 const LN2_BY_64_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000) / 64.0;
 const LN2_BY_64_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76) / 64.0;
 
-impl Default for FastMath {
-    fn default() -> Self {
-        Self::new()
+impl std::fmt::Debug for FastMath {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("FastMath { .. }")
     }
+}
+
+/// The process-wide tables, made on first use.
+pub fn tables() -> &'static FastMath {
+    static TABLES: std::sync::OnceLock<FastMath> = std::sync::OnceLock::new();
+    TABLES.get_or_init(FastMath::new)
 }
 
 impl FastMath {
     pub fn new() -> Self {
         let centre = |i: usize| 1.0 + (i as f64 + 0.5) / TABLE_SIZE as f64;
-        let mut ninth_root_of_exponent = Box::new([0.0; 2048]);
+        let mut ninth_root_of_exponent = [0.0; 2048];
         for (biased, value) in ninth_root_of_exponent
             .iter_mut()
             .enumerate()
