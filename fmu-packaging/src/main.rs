@@ -188,22 +188,29 @@ fn run(options: &Options) -> Result<(), PackagingError> {
     for figure in &figures {
         extras.push_str(&format!(", documentation/{}", figure.name));
     }
-    println!(
+    say(&format!(
         "wrote {} ({} bytes): modelDescription.xml, {}, documentation/index.html ({} variables{})",
         options.output.display(),
         bytes.len(),
         archive::library_entry(&model.model_identifier),
         model.variables.len(),
         extras
-    );
+    ));
     Ok(())
+}
+
+/// Prints a line on stdout; a closed stdout (`fmu-packaging --help | head`) is not an error of
+/// the packaging, so a failed write is ignored instead of panicking like `println!`.
+fn say(line: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stdout(), "{line}");
 }
 
 fn main() -> ExitCode {
     let result = parse_arguments(std::env::args().skip(1)).and_then(|options| match options {
         Some(options) => run(&options),
         None => {
-            println!("{USAGE}");
+            say(USAGE);
             Ok(())
         }
     });
