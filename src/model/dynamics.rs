@@ -393,10 +393,10 @@ impl Default for Probe {
     }
 }
 
-/// Per-roller working arrays of one right-hand-side evaluation. The model owns one, so an
-/// evaluation neither allocates nor zeroes memory; every array is written (for rollers 0..N)
-/// before it is read in the same evaluation. One array per quantity, so that each pass below is
-/// a loop over contiguous memory without branches that the compiler can vectorize.
+/// Per-roller working arrays of one right-hand-side evaluation, one array per quantity. The
+/// model owns one, so an evaluation neither allocates nor zeroes memory: every array is written
+/// (for rollers 0..N) before it is read in the same evaluation, except the defect reductions,
+/// which a model without defects never writes and which keep the zeros of [`Scratch::new`].
 #[derive(Debug, Clone)]
 pub(super) struct Scratch {
     sin: [f64; MAX_ROLLERS],
@@ -508,8 +508,10 @@ struct RingKinematics {
 }
 
 /// The race contacts of all rollers (pass 4 of [`derivatives`]): loads, the forces and moment
-/// on each roller, and its forces (and torque) on the rings. Every output is its own `&mut`
-/// slice, so the compiler knows they do not overlap and vectorizes the loop.
+/// on each roller, and its forces (and torque) on the rings. The loop is scalar and branches
+/// per contact: δ^(10/9) and the traction law's exponential are most of a loaded contact's cost,
+/// and an unloaded one skips them (a branch-free, vectorized loop was slower; README,
+/// Performance). Its own function, so that it shows by name in `make profile`.
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
 fn race_contacts(
@@ -615,8 +617,8 @@ fn race_contacts(
 /// m_o q̈_o = Σ F_(rollers→outer) − k_o (q_o − q_f) − c_o (q̇_o − q̇_f) − (0, m_o g + W);
 /// m_r q̈_r = Σ F_(rollers→inner) + (0, P − m_r g).
 ///
-/// The work is done in passes over the rollers, each a branch-free loop over the arrays of
-/// [`Scratch`]; sums over rollers are taken afterwards in roller order.
+/// The work is done in passes over the rollers, on the arrays of [`Scratch`]; sums over rollers
+/// are taken afterwards in roller order.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn derivatives(
     c: &Constants,
@@ -666,8 +668,7 @@ pub(super) fn derivatives(
         pair_fy,
         pair_fz,
     } = scratch;
-    // Slices of exactly N values: indexing below 0..N needs no bounds check, which would keep
-    // the loops from vectorizing.
+    // Slices of exactly N values, so that indexing them by 0..N needs no bounds checks.
     let sin = &mut sin[..n];
     let cos = &mut cos[..n];
     let px = &mut px[..n];
@@ -706,9 +707,8 @@ pub(super) fn derivatives(
         vx[j] = rdot * co - r * thdot * s;
         vz[j] = rdot * s + r * thdot * co;
     }
-    // Pass 3: defect reductions (zero without defects).
-    // Without defects the arrays keep the zeros of `Scratch::new` (a model's defects never
-    // change, and each model has its own scratch).
+    // Pass 3: defect reductions. Without defects the arrays keep the zeros of `Scratch::new`
+    // (a model's defects never change, and each model has its own scratch).
     if c.defects != Defects::default() {
         for j in 0..n {
             (inner_reduction[j], inner_reduction_rate[j]) =

@@ -2,10 +2,11 @@
 //!
 //! libm's `pow` and `exp` cost about 125 and 50 instructions a call and were 45 % of the
 //! instructions of a right-hand-side evaluation (callgrind, `make profile`). These versions
-//! reduce the argument with a 64-entry table and finish with a short polynomial: about 30 and
-//! 20 instructions. They are not a change of the physics: the tests below bound their error
-//! (e^x within 4.5e-16 of libm, 2 ulp; δ^(10/9) within 7e-16 of δ·∛∛δ, 3 ulp, closer than libm's
-//! `powf(10.0 / 9.0)`, which is off by up to 2e-15 because 10/9 is rounded to a double).
+//! reduce the argument with 64-entry tables (δ^(10/9) also with one entry per binary exponent)
+//! and finish with a short polynomial, in about 25 instructions each. They are not a change of
+//! the physics: the tests below bound their error (e^x within 4.5e-16 of libm, 2 ulp; δ^(10/9)
+//! within 7e-16 of δ·∛∛δ, 3 ulp, closer than libm's `powf(10.0 / 9.0)`, which is off by up to
+//! 2e-15 for δ from 1 fm to 10 mm, and more below, because 10/9 is rounded to a double).
 
 /// Mantissa bits that select a table entry: 2^6 = 64 entries.
 const TABLE_BITS: u32 = 6;
