@@ -417,13 +417,6 @@ pub(super) struct Scratch {
     fy: [f64; MAX_ROLLERS],
     fz: [f64; MAX_ROLLERS],
     moment: [f64; MAX_ROLLERS],
-    /// Force of roller j on the inner ring and the torque about +X on it [N, N·m].
-    inner_fy: [f64; MAX_ROLLERS],
-    inner_fz: [f64; MAX_ROLLERS],
-    inner_torque: [f64; MAX_ROLLERS],
-    /// Force of roller j on the outer ring [N].
-    outer_fy: [f64; MAX_ROLLERS],
-    outer_fz: [f64; MAX_ROLLERS],
     /// Roller–roller pair j (rollers j and j + 1, cyclic): force on roller j + 1 [N].
     pair_fy: [f64; MAX_ROLLERS],
     pair_fz: [f64; MAX_ROLLERS],
@@ -448,11 +441,6 @@ impl Scratch {
             fy: z,
             fz: z,
             moment: z,
-            inner_fy: z,
-            inner_fz: z,
-            inner_torque: z,
-            outer_fy: z,
-            outer_fz: z,
             pair_fy: z,
             pair_fz: z,
         }
@@ -507,8 +495,16 @@ struct RingKinematics {
     inner_surface_speed: f64,
 }
 
+/// Forces of all rollers on the rings, summed in roller order, and the torque about +X on the
+/// inner ring [N, N·m].
+struct RingLoads {
+    inner: [f64; 2],
+    outer: [f64; 2],
+    inner_torque: f64,
+}
+
 /// The race contacts of all rollers (pass 4 of [`derivatives`]): loads, the forces and moment
-/// on each roller, and its forces (and torque) on the rings. The loop is scalar and branches
+/// on each roller, and the loads on the rings. The loop is scalar and branches
 /// per contact: δ^(10/9) and the traction law's exponential are most of a loaded contact's cost,
 /// and an unloaded one skips them (a branch-free, vectorized loop was slower; README,
 /// Performance). Its own function, so that it shows by name in `make profile`.
@@ -523,9 +519,7 @@ fn race_contacts(
     [outer_reduction, outer_reduction_rate]: [&[f64]; 2],
     [inner_load, outer_load]: [&mut [f64]; 2],
     [fy, fz, moment]: [&mut [f64]; 3],
-    [inner_fy, inner_fz, inner_torque]: [&mut [f64]; 3],
-    [outer_fy, outer_fz]: [&mut [f64]; 2],
-) {
+) -> RingLoads {
     let [yr, zr, vyr, vzr] = rings.inner;
     let [yo, zo, vyo, vzo] = rings.outer;
     let n = px.len();
@@ -536,12 +530,11 @@ fn race_contacts(
         (&outer_reduction[..n], &outer_reduction_rate[..n]);
     let (inner_load, outer_load) = (&mut inner_load[..n], &mut outer_load[..n]);
     let (fy, fz, moment) = (&mut fy[..n], &mut fz[..n], &mut moment[..n]);
-    let (inner_fy, inner_fz, inner_torque) = (
-        &mut inner_fy[..n],
-        &mut inner_fz[..n],
-        &mut inner_torque[..n],
-    );
-    let (outer_fy, outer_fz) = (&mut outer_fy[..n], &mut outer_fz[..n]);
+    let mut ring = RingLoads {
+        inner: [0.0; 2],
+        outer: [0.0; 2],
+        inner_torque: 0.0,
+    };
     for j in 0..n {
         let spin_rate = spin_rate[j];
 
@@ -590,12 +583,13 @@ fn race_contacts(
         fy[j] = fx_i + fx_o;
         fz[j] = fz_i + fz_o;
         moment[j] = -(c.roller_radius * ft_i) + c.roller_radius * ft_o;
-        inner_fy[j] = -fx_i;
-        inner_fz[j] = -fz_i;
-        inner_torque[j] = -(c.inner_radius * ft_i);
-        outer_fy[j] = -fx_o;
-        outer_fz[j] = -fz_o;
+        ring.inner[0] -= fx_i;
+        ring.inner[1] -= fz_i;
+        ring.inner_torque -= c.inner_radius * ft_i;
+        ring.outer[0] -= fx_o;
+        ring.outer[1] -= fz_o;
     }
+    ring
 }
 
 /// Right-hand side ẏ = f(y) of the equations of motion with inputs held (Eqs. 26–29).
@@ -617,8 +611,8 @@ fn race_contacts(
 /// m_o q̈_o = Σ F_(rollers→outer) − k_o (q_o − q_f) − c_o (q̇_o − q̇_f) − (0, m_o g + W);
 /// m_r q̈_r = Σ F_(rollers→inner) + (0, P − m_r g).
 ///
-/// The work is done in passes over the rollers, on the arrays of [`Scratch`]; sums over rollers
-/// are taken afterwards in roller order.
+/// The work is done in passes over the rollers, on the arrays of [`Scratch`]; the ring loads are
+/// summed in roller order.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn derivatives(
     c: &Constants,
@@ -660,11 +654,6 @@ pub(super) fn derivatives(
         fy,
         fz,
         moment,
-        inner_fy,
-        inner_fz,
-        inner_torque,
-        outer_fy,
-        outer_fz,
         pair_fy,
         pair_fz,
     } = scratch;
@@ -684,11 +673,6 @@ pub(super) fn derivatives(
     let fy = &mut fy[..n];
     let fz = &mut fz[..n];
     let moment = &mut moment[..n];
-    let inner_fy = &mut inner_fy[..n];
-    let inner_fz = &mut inner_fz[..n];
-    let inner_torque = &mut inner_torque[..n];
-    let outer_fy = &mut outer_fy[..n];
-    let outer_fz = &mut outer_fz[..n];
     let pair_fy = &mut pair_fy[..n];
     let pair_fz = &mut pair_fz[..n];
 
@@ -717,7 +701,7 @@ pub(super) fn derivatives(
         }
     }
     // Pass 4: race contacts.
-    race_contacts(
+    let ring = race_contacts(
         c,
         &RingKinematics {
             inner: [yr, zr, vyr, vzr],
@@ -730,8 +714,6 @@ pub(super) fn derivatives(
         [outer_reduction, outer_reduction_rate],
         [inner_load, outer_load],
         [fy, fz, moment],
-        [inner_fy, inner_fz, inner_torque],
-        [outer_fy, outer_fz],
     );
     // Pass 5: roller–roller contact between neighbours j and j + 1 (cyclic).
     for j in 0..n - 1 {
@@ -777,17 +759,7 @@ pub(super) fn derivatives(
         d_spin_rate[j] = moment[j] * inverse_inertia;
     }
 
-    // Ring loads: sums over the rollers, in roller order.
-    let mut outer_force = [0.0f64; 2];
-    let mut inner_force = [0.0f64; 2];
-    let mut torque = 0.0f64;
-    for j in 0..n {
-        inner_force[0] += inner_fy[j];
-        inner_force[1] += inner_fz[j];
-        torque += inner_torque[j];
-        outer_force[0] += outer_fy[j];
-        outer_force[1] += outer_fz[j];
-    }
+    let (outer_force, inner_force, torque) = (ring.outer, ring.inner, ring.inner_torque);
 
     // Support (Eq. 26 with the frame of MODEL.md §5) and wheel–rail force (Eq. 13).
     let support = [
