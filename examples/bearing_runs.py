@@ -36,6 +36,16 @@ NEIGHBOURHOOD = 0.2
 PAPER_DEFECT_WIDTH = 3.132e-3
 PAPER_DEFECT_POSITION = 2 * math.pi - 5.5
 
+# Start values of the paper's cases: healthy and one defect of the paper's width each.
+DEFECTS = {
+    "healthy": {},
+    "outer": {"outerRaceDefect.width": PAPER_DEFECT_WIDTH,
+              "outerRaceDefect.angularPosition": PAPER_DEFECT_POSITION},
+    "inner": {"innerRaceDefect.width": PAPER_DEFECT_WIDTH,
+              "innerRaceDefect.angularPosition": PAPER_DEFECT_POSITION},
+    "roller": {"rollerDefect.width": PAPER_DEFECT_WIDTH, "rollerDefect.roller": 1},
+}
+
 
 def simulate(fmu, start_values: dict, stop_time: float, output_interval: float = 1e-5,
              outputs=("outerRing.acceleration.z",), step_finished=None):

@@ -37,8 +37,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bearing_runs import (  # noqa: E402
-    DEFAULT_FMU, PAPER_DEFECT_POSITION, PAPER_DEFECT_WIDTH, ROOT, fault_line, simulate,
-    steady_part)
+    DEFAULT_FMU, DEFECTS, ROOT, fault_line, simulate, steady_part)
 from fmu_pool import Progress  # noqa: E402
 
 RESULTS = ROOT / "results"
@@ -47,14 +46,6 @@ SIGNAL = "outerRing.acceleration.z"
 OUTPUTS = (SIGNAL, "cageSpeed", "frequency.shaft", "frequency.cage", "frequency.outerRacePass",
            "frequency.innerRacePass", "frequency.rollerSpin", "wheelRailContactLost")
 
-DEFECTS = {
-    "healthy": {},
-    "outer": {"outerRaceDefect.width": PAPER_DEFECT_WIDTH,
-              "outerRaceDefect.angularPosition": PAPER_DEFECT_POSITION},
-    "inner": {"innerRaceDefect.width": PAPER_DEFECT_WIDTH,
-              "innerRaceDefect.angularPosition": PAPER_DEFECT_POSITION},
-    "roller": {"rollerDefect.width": PAPER_DEFECT_WIDTH, "rollerDefect.roller": 1},
-}
 TRACK = {"track.source": 2, "track.seed": 1, "supportStiffness": 1e6, "supportDamping": 1e4}
 # The line each case is judged by: (label, output, multiple).
 LINE = {"healthy": ("f_vc", "frequency.varyingCompliance", 1.0),

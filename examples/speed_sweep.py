@@ -38,17 +38,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import fmu_pool  # noqa: E402
-from bearing_runs import PAPER_DEFECT_POSITION, PAPER_DEFECT_WIDTH  # noqa: E402
+from bearing_runs import DEFECTS  # noqa: E402
 
 SIGNAL = "outerRing.acceleration.z"
-DEFECTS = {
-    "healthy": {},
-    "outer": {"outerRaceDefect.width": PAPER_DEFECT_WIDTH,
-              "outerRaceDefect.angularPosition": PAPER_DEFECT_POSITION},
-    "inner": {"innerRaceDefect.width": PAPER_DEFECT_WIDTH,
-              "innerRaceDefect.angularPosition": PAPER_DEFECT_POSITION},
-    "roller": {"rollerDefect.width": PAPER_DEFECT_WIDTH, "rollerDefect.roller": 1},
-}
 TRACK = {**fmu_pool.TRACK, "track.seed": 1}
 DEFAULT_SPEEDS = tuple(np.linspace(600, 2400, 7))
 COLUMNS = ("track", "defect", "speed_rpm", "shaftSpeed_rad_s", "rms_az", "wheelRailContactLost",
