@@ -43,7 +43,7 @@ fmu:
 		--model-description $(MODEL_DESCRIPTION) \
 		--output $(FMU)
 
-demo: venv fmu
+demo: venv fmu shim
 	$(VENV_PYTHON) examples/demo.py
 
 # The C-variadic logger every test driver gives the FMU (tests/c/logger_shim.c).

@@ -24,8 +24,8 @@ struct Declarations {
     enumeration_items: Vec<(String, String, i32)>,
     /// `<LogCategories><Category name=../>`, in order.
     log_categories: Vec<String>,
-    /// Inputs with their declared `min` and `max`: (name, min, max).
-    input_limits: Vec<(String, f64, f64)>,
+    /// Inputs with their declared `min`, `max` and unit: (name, min, max, unit).
+    input_limits: Vec<(String, f64, f64, String)>,
 }
 
 /// One `<ScalarVariable>` as read from the XML.
@@ -115,7 +115,12 @@ fn parse(text: &str) -> (String, String, Vec<Declared>, Declarations) {
                     ))
                 })
             };
-            (v.name.clone(), bound(&v.min, "min"), bound(&v.max, "max"))
+            (
+                v.name.clone(),
+                bound(&v.min, "min"),
+                bound(&v.max, "max"),
+                v.unit.clone(),
+            )
         })
         .collect();
     let declarations = Declarations {
@@ -152,14 +157,14 @@ fn generate_declarations(code: &mut String, declarations: &Declarations) {
     if declarations.log_categories.is_empty() {
         fail("no LogCategories declared");
     }
-    writeln!(
-        code,
-        "/// Every input with its declared range: (name, min, max)."
-    )
-    .unwrap();
-    writeln!(code, "pub const INPUT_LIMITS: &[(&str, f64, f64)] = &[").unwrap();
-    for (name, min, max) in &declarations.input_limits {
-        writeln!(code, "    ({name:?}, {min:?}, {max:?}),").unwrap();
+    writeln!(code, "/// Every input with its declared range and unit.").unwrap();
+    writeln!(code, "pub const INPUT_LIMITS: &[InputLimit] = &[").unwrap();
+    for (name, min, max, unit) in &declarations.input_limits {
+        writeln!(
+            code,
+            "    InputLimit {{ name: {name:?}, min: {min:?}, max: {max:?}, unit: {unit:?} }},"
+        )
+        .unwrap();
     }
     writeln!(code, "];").unwrap();
     writeln!(code, "/// The categories of `<LogCategories>`, in order.").unwrap();

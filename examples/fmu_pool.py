@@ -17,8 +17,11 @@ FMU reuse and the progress bar exist once.
   this process one by one, the reference the tests compare against) and yields the results as
   they complete, with a progress bar on stderr.
 - ``open_client`` starts a ``LocalCluster`` or connects to ``tcp://host:port``. Workers of an
-  existing cluster get this module by ``upload_file``, but must see the FMU at the same path
-  (a shared file system).
+  existing cluster get this module and ``fmi_logger.py`` by ``upload_file``, but must see the
+  FMU and the logger shim (``target/shim/liblogger_shim.so``) at the same paths (a shared file
+  system).
+- The FMI logger is the C-variadic shim of ``fmi_logger.py``, so the FMU's variadic log calls
+  are received as C defines them; ``make demo`` builds it.
 
 The FMU returns fmi2Warning once, at the first wheel–rail contact loss; fmpy raises only for
 statuses above Warning, so a run goes on, and ``run`` reports ``wheelRailContactLost`` (true if it
@@ -38,7 +41,7 @@ import sys
 import threading
 import time
 from contextlib import contextmanager
-from ctypes import CFUNCTYPE, c_char_p, c_int, c_void_p, cast
+from ctypes import cast
 from pathlib import Path
 
 import numpy as np
@@ -51,10 +54,9 @@ DEFAULT_FMU = ROOT / "target" / "fmu" / "AxleBoxBearing.fmu"
 # loses the wheel-rail contact (docs/model.md §5); examples/paper_cases.py makes the same choice.
 TRACK = {"track.source": 2, "supportStiffness": 1e6, "supportDamping": 1e4}
 
-# The FMU calls the variadic logger as logger(env, name, status, category, "%s", message); on the
-# linux64 calling conventions the first variadic pointer arrives where a sixth fixed argument
-# would (tests/python/fmu_driver.py explains why not fmpy's logger proxy).
-_Logger = CFUNCTYPE(None, c_void_p, c_char_p, c_int, c_char_p, c_char_p, c_char_p)
+# The logger is the C-variadic shim of fmi_logger.py (a ctypes callback cannot be variadic).
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from fmi_logger import release, shim_logger  # noqa: E402
 
 
 class LoadedFMU:
@@ -71,9 +73,10 @@ class LoadedFMU:
         self.variables = {v.name: v for v in self.model_description.modelVariables}
         self.unzipdir = extract(self.path)
         self.messages: list[tuple[int, str]] = []
-        self._logger = _Logger(self._log)  # kept alive as long as the instance
+        address, self._environment = shim_logger(self._log)
         self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = cast(self._logger, fmi2CallbackLoggerTYPE)
+        self._callbacks.logger = cast(address, fmi2CallbackLoggerTYPE)
+        self._callbacks.componentEnvironment = self._environment
         self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         self.slave = FMU2Slave(guid=self.model_description.guid, unzipDirectory=self.unzipdir,
@@ -83,9 +86,8 @@ class LoadedFMU:
         self.runs = 0
         self.instantiations = 1
 
-    def _log(self, environment, instance_name, status, category, message_format, argument):
-        raw = argument if message_format == b"%s" else message_format
-        self.messages.append((int(status), (raw or b"").decode("utf-8", "replace")))
+    def _log(self, environment, instance_name, status, category, message_format, message):
+        self.messages.append((int(status), (message or b"").decode("utf-8", "replace")))
 
     def close(self):
         if self.slave is not None:
@@ -94,6 +96,7 @@ class LoadedFMU:
                 self.slave.freeLibrary()
             finally:
                 self.slave = None
+                release(self._environment)
                 shutil.rmtree(self.unzipdir, ignore_errors=True)
 
     def _set(self, values: dict):
@@ -243,6 +246,7 @@ def open_client(scheduler: str | None = None, workers: int = 2):
 
     if scheduler:
         with Client(scheduler) as client:
+            client.upload_file(str(Path(__file__).with_name("fmi_logger.py")))
             client.upload_file(__file__)
             yield client
         return

@@ -60,7 +60,25 @@ pub struct VariableInfo {
     pub variable: Variable,
 }
 
+/// A continuous input with the range the XML declares for it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InputLimit {
+    pub name: &'static str,
+    pub min: f64,
+    pub max: f64,
+    /// The unit of its declared type, e.g. `N`.
+    pub unit: &'static str,
+}
+
 include!(concat!(env!("OUT_DIR"), "/interface.rs"));
+
+/// The table row of a declared variable.
+pub fn info_of(variable: Variable) -> &'static VariableInfo {
+    VARIABLES
+        .iter()
+        .find(|info| info.variable == variable)
+        .expect("every Variable is generated from a row of VARIABLES")
+}
 
 /// The table row of a value reference, if one is declared.
 pub fn lookup(value_reference: u32) -> Option<&'static VariableInfo> {

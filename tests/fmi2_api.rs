@@ -1121,14 +1121,17 @@ fn a_panic_is_contained_and_poisons_the_instance() {
 /// input, and nothing else.
 #[test]
 fn input_ranges_are_the_declared_min_and_max() {
-    use axle_box_bearing::interface::INPUT_LIMITS;
-    use axle_box_bearing::model::{INPUT_NAMES, INPUT_RANGES};
-    assert_eq!(INPUT_LIMITS.len(), INPUT_NAMES.len());
-    for (name, range) in INPUT_NAMES.iter().zip(INPUT_RANGES) {
+    use axle_box_bearing::fmi2::input_variable;
+    use axle_box_bearing::interface::{INPUT_LIMITS, info_of};
+    use axle_box_bearing::model::Input;
+    assert_eq!(INPUT_LIMITS.len(), Input::ALL.len());
+    for input in Input::ALL {
+        let name = info_of(input_variable(input)).name;
         let declared = INPUT_LIMITS
             .iter()
-            .find(|(n, _, _)| n == name)
+            .find(|limit| limit.name == name)
             .unwrap_or_else(|| panic!("{name} is a declared input"));
-        assert_eq!((declared.1, declared.2), range, "{name}");
+        assert_eq!((declared.min, declared.max), input.range(), "{name}");
+        assert_eq!(declared.unit, input.unit(), "{name}");
     }
 }

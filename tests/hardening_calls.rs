@@ -1041,19 +1041,19 @@ fn every_parameter_rule_is_refused_at_exit_initialization() {
         vec![("track.wavelengthMax", 1.0)],
         "track.wavelengthMax",
         "1".into(),
-        "must be finite and > track.wavelengthMin = 1 m",
+        "must be finite and > the track's shortest wavelength = 1 m",
     ));
     rules.push((
         vec![("track.wavelengthMax", inf)],
         "track.wavelengthMax",
         "inf".into(),
-        "must be finite and > track.wavelengthMin",
+        "must be finite and > the track's shortest wavelength",
     ));
     rules.push((
         vec![("track.length", 50.0)],
         "track.length",
         "50".into(),
-        "must be finite and >= track.wavelengthMax = 80 m",
+        "must be finite and >= the track's longest wavelength = 80 m",
     ));
     rules.push((
         vec![("track.wavelengthMin", 0.01)],
@@ -1071,7 +1071,7 @@ fn every_parameter_rule_is_refused_at_exit_initialization() {
         vec![("outerRacewayDiameter", 0.16)],
         "outerRacewayDiameter",
         "0.16".into(),
-        "must exceed innerRacewayDiameter = 0.164 m",
+        "must exceed the inner raceway diameter d_ri = 0.164 m",
     ));
     rules.push((
         vec![("substepSize", 2e-3)],
@@ -1134,13 +1134,13 @@ fn every_parameter_rule_is_refused_at_exit_initialization() {
             vec![("rollerDefect.roller", 0)],
             "rollerDefect.roller",
             "0",
-            "must lie in 1..=rollerCount (17)",
+            "must lie in 1..=17 (1..=the roller count N_b)",
         ),
         (
             vec![("rollerDefect.roller", 18)],
             "rollerDefect.roller",
             "18",
-            "must lie in 1..=rollerCount (17)",
+            "must lie in 1..=17 (1..=the roller count N_b)",
         ),
     ];
     let mut cases = 0;

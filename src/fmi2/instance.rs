@@ -33,7 +33,7 @@ use super::types::{
     FMI2_CO_SIMULATION, FMI2_DO_STEP_STATUS, FMI2_LAST_SUCCESSFUL_TIME, FMI2_PENDING_STATUS,
     FMI2_TERMINATED, Fmi2Status,
 };
-use super::variables::{self, View, WriteError};
+use super::variables::{self, View, WriteError, describe};
 
 /// Relative tolerance on `currentCommunicationPoint` and `stopTime` [-], with 1 s as the
 /// smallest reference (so t = 0 is not compared exactly).
@@ -268,7 +268,10 @@ impl Instance {
     pub fn exit_initialization_mode(&mut self) -> Fmi2Status {
         let accurate = match self.ensure_model() {
             Ok(model) => model.derived().accurate_substep,
-            Err(error) => return self.fail(&format!("fmi2ExitInitializationMode: {error}")),
+            Err(error) => {
+                let message = describe(&error);
+                return self.fail(&format!("fmi2ExitInitializationMode: {message}"));
+            }
         };
         self.state = LifecycleState::StepComplete;
         self.log_event("fmi2ExitInitializationMode: model built");
@@ -357,9 +360,10 @@ impl Instance {
                         Fmi2Status::Warning,
                         &format!(
                             "{}: accepted, but the bearing keeps the start state of the earlier \
-                             inputs: no equilibrium for the new ones ({error}); the run starts \
+                             inputs: no equilibrium for the new ones ({}); the run starts \
                              from that state with the new inputs",
-                            function.c_name()
+                            function.c_name(),
+                            describe(&error)
                         ),
                     );
                     return Ok(Fmi2Status::Warning);
@@ -454,7 +458,7 @@ impl Instance {
             if self.state != LifecycleState::InitializationMode {
                 return Err(format!("no model in state {}", self.state));
             }
-            self.ensure_model().map_err(|e| e.to_string())?;
+            self.ensure_model().map_err(|e| describe(&e))?;
         }
         if self.outputs.is_none() {
             self.outputs = self.model.as_ref().map(Model::outputs);
@@ -487,21 +491,21 @@ impl Instance {
             }
             match variables::write(info, value(position), &mut parameters, &mut inputs) {
                 Ok(()) => {}
-                Err(WriteError::Refused(error @ ModelError::InvalidInput { .. })) => {
+                Err(WriteError::RefusedInput(message)) => {
                     self.logger.log(
                         Fmi2Status::Discard,
                         &format!(
                             "{}: refused, no value of this call is set ({} keeps its value): \
-                             {error}",
+                             {message}",
                             function.c_name(),
                             info.name
                         ),
                     );
                     return Fmi2Status::Discard;
                 }
-                Err(WriteError::Refused(error)) => {
+                Err(WriteError::Refused(message)) => {
                     return self.fail(&format!(
-                        "{}: refused, {} keeps its value: {error}",
+                        "{}: refused, {} keeps its value: {message}",
                         function.c_name(),
                         info.name
                     ));
@@ -523,7 +527,9 @@ impl Instance {
             // Only inputs get here (fixed parameters are refused above), and each was checked.
             match self.apply_inputs(function, inputs, self.input_derivatives) {
                 Ok(applied) => status = applied,
-                Err(error) => return self.fail(&format!("{}: {error}", function.c_name())),
+                Err(error) => {
+                    return self.fail(&format!("{}: {}", function.c_name(), describe(&error)));
+                }
             }
         } else {
             self.model = None;
@@ -611,7 +617,7 @@ impl Instance {
                 );
                 Fmi2Status::Discard
             }
-            Err(error) => self.fail(&format!("fmi2DoStep: {error}")),
+            Err(error) => self.fail(&format!("fmi2DoStep: {}", describe(&error))),
         }
     }
 
@@ -633,12 +639,12 @@ impl Instance {
                 Ok(info) => info,
                 Err(message) => return self.fail(&message),
             };
-            let index = match Inputs::index_of(info.name) {
-                Some(index)
+            let index = match variables::input_of(info.variable) {
+                Some(input)
                     if info.causality == Causality::Input
                         && info.variability == Variability::Continuous =>
                 {
-                    index
+                    input as usize
                 }
                 _ => {
                     return self.fail(&format!(
@@ -677,7 +683,7 @@ impl Instance {
         if self.state == LifecycleState::StepComplete {
             match self.apply_inputs(function, self.inputs, derivatives) {
                 Ok(applied) => status = applied,
-                Err(error) => return self.fail(&format!("{name}: {error}")),
+                Err(error) => return self.fail(&format!("{name}: {}", describe(&error))),
             }
         } else {
             self.model = None;
@@ -773,9 +779,10 @@ impl Instance {
         let model = match &state.model {
             Some(snapshot) => match Model::restore(state.parameters.clone(), snapshot.clone()) {
                 Ok(model) => Some(model),
-                Err(message) => {
+                Err(error) => {
                     return self.fail(&format!(
-                        "fmi2SetFMUstate: the model state cannot be restored: {message}"
+                        "fmi2SetFMUstate: the model state cannot be restored: {}",
+                        describe(&error)
                     ));
                 }
             },
@@ -810,10 +817,11 @@ impl Instance {
             .map_err(|message| self.fail(&format!("fmi2DeSerializeFMUstate: {message}")))?;
         // Check now that the model part restores, so a bad blob fails here, not at Set.
         if let Some(snapshot) = &state.model
-            && let Err(message) = Model::restore(state.parameters.clone(), snapshot.clone())
+            && let Err(error) = Model::restore(state.parameters.clone(), snapshot.clone())
         {
             return Err(self.fail(&format!(
-                "fmi2DeSerializeFMUstate: the model state does not restore: {message}"
+                "fmi2DeSerializeFMUstate: the model state does not restore: {}",
+                describe(&error)
             )));
         }
         Ok(state)

@@ -16,3 +16,6 @@ mod variables;
 
 #[cfg(feature = "panic-test")]
 pub use variables::{PANIC_TEST_ROLLER_COUNT, PANIC_TEST_STEP};
+
+/// The FMI variable of each model input (tests tie the model's ranges to the declared ones).
+pub use variables::input_variable;

@@ -5,11 +5,12 @@
 //! either. [`check_settable`] holds the rules of docs/fmi.md on which variables may be set when.
 
 use crate::interface::{
-    Causality, ENUMERATION_ITEMS, Value, ValueType, Variability, Variable, VariableInfo,
+    Causality, ENUMERATION_ITEMS, INPUT_LIMITS, Value, ValueType, Variability, Variable,
+    VariableInfo, info_of,
 };
 use crate::model::{
-    ContactDampingModel, Derived, Inputs, ModelError, Outputs, Parameters, TrackSource,
-    WheelRailMode,
+    ContactDampingModel, Derived, Input, Inputs, ModelError, Outputs, Parameter, Parameters,
+    TrackSource, WheelRailMode, range_rule,
 };
 
 use super::state_machine::LifecycleState;
@@ -191,8 +192,11 @@ pub enum WriteError {
     NotSettable,
     /// The value's type is not the variable's (the caller checks this first).
     WrongType,
-    /// The value breaks a rule (an input check, or a count that cannot be negative).
-    Refused(ModelError),
+    /// An input value breaks its declared range: the message (fmi2Discard).
+    RefusedInput(String),
+    /// A parameter value can never be valid (a negative count, an undeclared enumeration
+    /// item): the message (fmi2Error).
+    Refused(String),
 }
 
 fn as_real(value: Value) -> Result<f64, WriteError> {
@@ -218,11 +222,9 @@ fn as_count(name: &'static str, value: Value) -> Result<usize, WriteError> {
         panic!("panic-test: {name} = {n} provokes a panic inside an FMI call");
     }
     usize::try_from(n).map_err(|_| {
-        WriteError::Refused(ModelError::InvalidParameter {
-            name,
-            value: f64::from(n),
-            rule: "must not be negative".into(),
-        })
+        WriteError::Refused(format!(
+            "invalid parameter {name} = {n}: must not be negative"
+        ))
     })
 }
 
@@ -253,19 +255,113 @@ fn as_enumeration<T>(
 ) -> Result<T, WriteError> {
     let n = as_integer(value)?;
     from_index(i64::from(n)).ok_or_else(|| {
-        WriteError::Refused(ModelError::InvalidParameter {
-            name,
-            value: f64::from(n),
-            rule: format!("must be one of {}", items(type_name)),
-        })
+        WriteError::Refused(format!(
+            "invalid parameter {name} = {n}: must be one of {}",
+            items(type_name)
+        ))
     })
 }
 
-/// An input value, checked by the model's rule for that input.
+/// An input value, checked against the `min` and `max` the model description declares for it
+/// (the generated `INPUT_LIMITS`; the one check of input values at the interface).
 fn as_input(name: &'static str, value: Value) -> Result<f64, WriteError> {
     let x = as_real(value)?;
-    Inputs::check(name, x).map_err(WriteError::Refused)?;
-    Ok(x)
+    let limit = INPUT_LIMITS
+        .iter()
+        .find(|limit| limit.name == name)
+        .ok_or_else(|| WriteError::Refused(format!("{name} has no declared min and max")))?;
+    match range_rule(x, (limit.min, limit.max), limit.unit) {
+        None => Ok(x),
+        Some(rule) => Err(WriteError::RefusedInput(format!(
+            "invalid input {name} = {x}: {rule}"
+        ))),
+    }
+}
+
+/// The FMI variable of each model parameter.
+pub fn parameter_variable(parameter: Parameter) -> Variable {
+    use Parameter as P;
+    use Variable as V;
+    match parameter {
+        P::RollerCount => V::RollerCount,
+        P::RollerDiameter => V::RollerDiameter,
+        P::RollerLength => V::RollerLength,
+        P::InnerRacewayDiameter => V::InnerRacewayDiameter,
+        P::OuterRacewayDiameter => V::OuterRacewayDiameter,
+        P::RollerMass => V::RollerMass,
+        P::InnerRingMass => V::InnerRingMass,
+        P::OuterRingMass => V::OuterRingMass,
+        P::YoungsModulus => V::YoungsModulus,
+        P::PoissonRatio => V::PoissonRatio,
+        P::ContactDamping => V::ContactDamping,
+        P::ContactDampingModel => V::ContactDampingModel,
+        P::ContactDampingRatio => V::ContactDampingRatio,
+        P::SupportStiffness => V::SupportStiffness,
+        P::SupportDamping => V::SupportDamping,
+        P::WheelRadius => V::WheelRadius,
+        P::SubstepSize => V::SubstepSize,
+        P::ContactStiffnessOverride => V::ContactStiffnessOverride,
+        P::WheelRailConstantOverride => V::WheelRailConstantOverride,
+        P::StaticWheelLoadOverride => V::StaticWheelLoadOverride,
+        P::TractionEnabled => V::TractionEnabled,
+        P::FirstRollerAzimuth => V::FirstRollerAzimuth,
+        P::OuterRaceDefectWidth => V::OuterRaceDefectWidth,
+        P::OuterRaceDefectPosition => V::OuterRaceDefectAngularPosition,
+        P::InnerRaceDefectWidth => V::InnerRaceDefectWidth,
+        P::InnerRaceDefectPosition => V::InnerRaceDefectAngularPosition,
+        P::RollerDefectWidth => V::RollerDefectWidth,
+        P::RollerDefectRoller => V::RollerDefectRoller,
+        P::TrackSource => V::TrackSource,
+        P::TrackSeed => V::TrackSeed,
+        P::TrackWavelengthMin => V::TrackWavelengthMin,
+        P::TrackWavelengthMax => V::TrackWavelengthMax,
+        P::TrackLength => V::TrackLength,
+        P::WheelRailMode => V::WheelRailMode,
+        P::SensorBandwidth => V::SensorBandwidth,
+        P::SensorAntiAliasCutoff => V::SensorAntiAliasCutoff,
+    }
+}
+
+/// The FMI variable of each model input.
+pub fn input_variable(input: Input) -> Variable {
+    use Variable as V;
+    match input {
+        Input::ShaftSpeed => V::ShaftSpeed,
+        Input::CarBodyLoad => V::CarBodyLoad,
+        Input::FrameDisplacementY => V::FrameDisplacementY,
+        Input::FrameDisplacementZ => V::FrameDisplacementZ,
+        Input::FrameVelocityY => V::FrameVelocityY,
+        Input::FrameVelocityZ => V::FrameVelocityZ,
+        Input::TrackIrregularity => V::TrackIrregularity,
+        Input::TrackIrregularityRate => V::TrackIrregularityRate,
+        Input::WheelRailForce => V::WheelRailForceInput,
+    }
+}
+
+/// The model input an FMI variable is, if it is one.
+pub fn input_of(variable: Variable) -> Option<Input> {
+    Input::ALL
+        .into_iter()
+        .find(|&input| input_variable(input) == variable)
+}
+
+/// A model error as the FMI layer logs it: parameters and inputs named by their FMI names.
+pub fn describe(error: &ModelError) -> String {
+    match error {
+        ModelError::InvalidParameter {
+            parameter,
+            value,
+            rule,
+        } => {
+            let name = info_of(parameter_variable(*parameter)).name;
+            format!("invalid parameter {name} = {value}: {rule}")
+        }
+        ModelError::InvalidInput { input, value, rule } => {
+            let name = info_of(input_variable(*input)).name;
+            format!("invalid input {name} = {value}: {rule}")
+        }
+        other => other.to_string(),
+    }
 }
 
 /// Writes one variable into the instance's parameters or inputs. Parameters are checked as a
@@ -432,5 +528,51 @@ mod tests {
             }
         }
         assert_eq!(items("WheelRailMode"), "1 (hertz), 2 (external)");
+    }
+
+    /// Every model input is a distinct continuous FMI input with a declared range, and every
+    /// declared input is a model input.
+    #[test]
+    fn model_inputs_are_the_declared_inputs() {
+        for input in Input::ALL {
+            let info = info_of(input_variable(input));
+            assert_eq!(info.causality, Causality::Input, "{input}");
+            assert_eq!(info.variability, Variability::Continuous, "{input}");
+            assert_eq!(input_of(info.variable), Some(input));
+            assert!(INPUT_LIMITS.iter().any(|limit| limit.name == info.name));
+        }
+        for limit in INPUT_LIMITS {
+            let info = crate::interface::VARIABLES
+                .iter()
+                .find(|info| info.name == limit.name)
+                .unwrap();
+            assert!(input_of(info.variable).is_some(), "{}", limit.name);
+        }
+    }
+
+    /// Model errors are logged with the FMI names of what they are about.
+    #[test]
+    fn model_errors_are_described_with_fmi_names() {
+        let error = Parameters {
+            outer_race_defect_position: f64::NAN,
+            ..Parameters::default()
+        }
+        .derive(21_250.0)
+        .unwrap_err();
+        assert_eq!(
+            describe(&error),
+            "invalid parameter outerRaceDefect.angularPosition = NaN: must be finite"
+        );
+        let error = Inputs::check(Input::WheelRailForce, -1.0).unwrap_err();
+        assert_eq!(
+            describe(&error),
+            "invalid input wheelRailForce.input = -1: must lie in [0, 10000000] N"
+        );
+        // The FMI layer's own check gives the same words from the declared range.
+        let info = info_of(Variable::WheelRailForceInput);
+        assert_eq!(
+            as_input(info.name, Value::Real(-1.0)),
+            Err(WriteError::RefusedInput(describe(&error)))
+        );
     }
 }

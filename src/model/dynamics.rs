@@ -1377,11 +1377,10 @@ impl Model {
             || snapshot.state.iter().any(|v| !v.is_finite())
             || !snapshot.reference_z.is_finite()
         {
-            return Err(ModelError::InvalidParameter {
-                name: "FMUstate",
-                value: snapshot.state.len() as f64,
+            return Err(ModelError::InvalidSnapshot {
                 rule: format!(
-                    "the saved model state must hold {len} finite values for {} rollers",
+                    "it holds {} values and must hold {len} finite values for {} rollers",
+                    snapshot.state.len(),
                     constants.layout.n
                 ),
             });

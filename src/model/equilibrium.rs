@@ -24,7 +24,7 @@ use super::dynamics::{
     Constants, INNER_VZ, INNER_Y, INNER_Z, Model, OUTER_VZ, OUTER_Y, OUTER_Z, wheel_rail_force,
 };
 use super::error::ModelError;
-use super::input_trajectory::InputDerivatives;
+use super::input_trajectory::{Input, InputDerivatives};
 use super::parameters::{GRAVITY, Inputs, MAX_ROLLERS, WheelRailMode};
 use super::track::TrackSource;
 
@@ -220,7 +220,7 @@ impl Model {
         };
         if start.wheel_rail <= 0.0 {
             return Err(ModelError::InvalidInput {
-                name: "trackIrregularity",
+                input: Input::TrackIrregularity,
                 value: rise_rate,
                 rule: format!(
                     "the rail's acceleration at t = 0 (its second time derivative, m/s²) must \

@@ -2,22 +2,27 @@
 
 use std::fmt;
 
+use super::input_trajectory::Input;
+use super::parameters::Parameter;
+
 /// Everything the model can refuse or report. One function in the FMI layer maps these to FMI
 /// statuses and log lines; `Display` gives the message.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ModelError {
-    /// A parameter breaks a rule: `name` is the FMI variable name.
+    /// A parameter breaks a rule.
     InvalidParameter {
-        name: &'static str,
+        parameter: Parameter,
         value: f64,
         rule: String,
     },
     /// An input value is refused (the previous value is kept by the caller).
     InvalidInput {
-        name: &'static str,
+        input: Input,
         value: f64,
         rule: String,
     },
+    /// A saved model state does not fit the parameters it is restored with.
+    InvalidSnapshot { rule: String },
     /// The quasi-static equilibrium solve at the end of initialization did not converge.
     EquilibriumFailed { iterations: usize, residual: f64 },
     /// The state became non-finite or left the range the contact law is valid for during a step.
@@ -28,12 +33,15 @@ pub enum ModelError {
 impl fmt::Display for ModelError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ModelError::InvalidParameter { name, value, rule } => {
-                write!(f, "invalid parameter {name} = {value}: {rule}")
+            ModelError::InvalidParameter {
+                parameter,
+                value,
+                rule,
+            } => write!(f, "invalid parameter ({parameter}) = {value}: {rule}"),
+            ModelError::InvalidInput { input, value, rule } => {
+                write!(f, "invalid input ({input}) = {value}: {rule}")
             }
-            ModelError::InvalidInput { name, value, rule } => {
-                write!(f, "invalid input {name} = {value}: {rule}")
-            }
+            ModelError::InvalidSnapshot { rule } => write!(f, "invalid model state: {rule}"),
             ModelError::EquilibriumFailed {
                 iterations,
                 residual,

@@ -38,20 +38,73 @@ use super::parameters::{
 /// Number of continuous inputs.
 pub const INPUT_COUNT: usize = 9;
 
-/// The continuous inputs by FMI name, in the order of [`Inputs::to_array`].
-pub const INPUT_NAMES: [&str; INPUT_COUNT] = [
-    "shaftSpeed",
-    "carBodyLoad",
-    "frameDisplacement.y",
-    "frameDisplacement.z",
-    "frameVelocity.y",
-    "frameVelocity.z",
-    "trackIrregularity",
-    "trackIrregularityRate",
-    "wheelRailForce.input",
-];
+/// The continuous inputs, in the order of [`Inputs::to_array`] (`input as usize` is the
+/// position). The FMI layer maps each to its FMI variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Input {
+    ShaftSpeed,
+    CarBodyLoad,
+    FrameDisplacementY,
+    FrameDisplacementZ,
+    FrameVelocityY,
+    FrameVelocityZ,
+    TrackIrregularity,
+    TrackIrregularityRate,
+    WheelRailForce,
+}
 
-/// Accepted range of each input, in the order of [`INPUT_NAMES`] (the limits [`Inputs::check`]
+impl Input {
+    /// Every input, in array order.
+    pub const ALL: [Input; INPUT_COUNT] = [
+        Input::ShaftSpeed,
+        Input::CarBodyLoad,
+        Input::FrameDisplacementY,
+        Input::FrameDisplacementZ,
+        Input::FrameVelocityY,
+        Input::FrameVelocityZ,
+        Input::TrackIrregularity,
+        Input::TrackIrregularityRate,
+        Input::WheelRailForce,
+    ];
+
+    /// The accepted range [`INPUT_RANGES`] of this input.
+    pub fn range(self) -> (f64, f64) {
+        INPUT_RANGES[self as usize]
+    }
+
+    /// The SI unit of this input.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Input::ShaftSpeed => "rad/s",
+            Input::CarBodyLoad | Input::WheelRailForce => "N",
+            Input::FrameDisplacementY | Input::FrameDisplacementZ | Input::TrackIrregularity => "m",
+            Input::FrameVelocityY | Input::FrameVelocityZ | Input::TrackIrregularityRate => "m/s",
+        }
+    }
+
+    /// What the input is, in words.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Input::ShaftSpeed => "shaft speed",
+            Input::CarBodyLoad => "car-body load",
+            Input::FrameDisplacementY => "frame displacement y",
+            Input::FrameDisplacementZ => "frame displacement z",
+            Input::FrameVelocityY => "frame velocity y",
+            Input::FrameVelocityZ => "frame velocity z",
+            Input::TrackIrregularity => "track irregularity",
+            Input::TrackIrregularityRate => "track irregularity rate",
+            Input::WheelRailForce => "external wheel-rail force",
+        }
+    }
+}
+
+impl std::fmt::Display for Input {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.describe())
+    }
+}
+
+/// Accepted range of each input, in the order of [`Input::ALL`] (the limits [`Inputs::check`]
 /// enforces). The model description declares the same `min` and `max` (a test in
 /// tests/fmi2_api.rs compares them with the generated `INPUT_LIMITS`).
 pub const INPUT_RANGES: [(f64, f64); INPUT_COUNT] = [
@@ -83,7 +136,7 @@ const RATE_INPUT: [Option<usize>; INPUT_COUNT] = [
 pub const MAX_INPUT_DERIVATIVE_ORDER: i32 = 2;
 
 impl Inputs {
-    /// The inputs as an array in the order of [`INPUT_NAMES`].
+    /// The inputs as an array in the order of [`Input::ALL`].
     pub fn to_array(&self) -> [f64; INPUT_COUNT] {
         [
             self.shaft_speed,
@@ -109,11 +162,6 @@ impl Inputs {
             track_irregularity_rate: a[7],
             wheel_rail_force: a[8],
         }
-    }
-
-    /// Position of the input called `name` (FMI name) in [`INPUT_NAMES`].
-    pub fn index_of(name: &str) -> Option<usize> {
-        INPUT_NAMES.iter().position(|&n| n == name)
     }
 
     /// The inputs at τ [s] after the communication point whose values these are, extrapolated
@@ -268,9 +316,14 @@ mod tests {
         let e = inputs.extrapolated(&c, tau);
         assert_eq!(e.frame_velocity, inputs.frame_velocity);
         assert_eq!(none.completed(&inputs, None), none);
-        // Names and array round trip.
+        // Array round trip, and the enum in array order.
         assert_eq!(Inputs::from_array(&inputs.to_array()), inputs);
-        assert_eq!(Inputs::index_of("trackIrregularityRate"), Some(7));
-        assert_eq!(Inputs::index_of("distance"), None);
+        for (i, input) in Input::ALL.iter().enumerate() {
+            assert_eq!(*input as usize, i);
+        }
+        assert_eq!(
+            inputs.to_array()[Input::TrackIrregularityRate as usize],
+            0.05
+        );
     }
 }

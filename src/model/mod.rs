@@ -23,12 +23,11 @@ pub use dynamics::{Model, ModelSnapshot, Outputs, RingMotion, RollerState};
 pub use error::ModelError;
 pub use frequencies::Frequencies;
 pub use input_trajectory::{
-    INPUT_COUNT, INPUT_NAMES, INPUT_RANGES, InputDerivatives, InputHistory,
-    MAX_INPUT_DERIVATIVE_ORDER,
+    INPUT_COUNT, INPUT_RANGES, Input, InputDerivatives, InputHistory, MAX_INPUT_DERIVATIVE_ORDER,
 };
 pub use parameters::{
-    ContactDampingModel, Derived, Inputs, MAX_CONTACT_DAMPING_RATIO, MAX_ROLLERS, Parameters,
-    WheelRailMode,
+    ContactDampingModel, Derived, Inputs, MAX_CONTACT_DAMPING_RATIO, MAX_ROLLERS, Parameter,
+    Parameters, WheelRailMode, range_rule,
 };
 pub use sensor::{SENSOR_STATES, SensorChain};
 pub use track::{A_V_HIGH, A_V_LOW, TrackProfile, TrackSource, TrackSpec, german_vertical_psd};

@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::defects::{DefectShape, Race, race_defect, roller_defect};
 use super::error::ModelError;
+use super::input_trajectory::Input;
 use super::sensor::SensorChain;
 use super::track::{MAX_TRACK_SAMPLES, TrackProfile, TrackSource, TrackSpec};
 
@@ -265,53 +266,134 @@ pub const MAX_TRACK_IRREGULARITY_RATE: f64 = 10.0;
 pub const MAX_WHEEL_RAIL_FORCE: f64 = 1.0e7;
 
 impl Inputs {
-    /// Checks one input value by its FMI name; the caller keeps the previous value on error.
-    pub fn check(name: &'static str, value: f64) -> Result<(), ModelError> {
-        let refuse = |rule: String| Err(ModelError::InvalidInput { name, value, rule });
-        if !value.is_finite() {
-            return refuse("must be finite".into());
-        }
-        match name {
-            "shaftSpeed" if value.abs() > MAX_SHAFT_SPEED => refuse(format!(
-                "|shaftSpeed| must be at most {MAX_SHAFT_SPEED} rad/s"
-            )),
-            "carBodyLoad" if !(0.0..=MAX_CAR_BODY_LOAD).contains(&value) => refuse(format!(
-                "must lie in [0, {MAX_CAR_BODY_LOAD}] N (the car body presses on the housing)"
-            )),
-            "frameDisplacement.y" | "frameDisplacement.z"
-                if value.abs() > MAX_FRAME_DISPLACEMENT =>
-            {
-                refuse(format!(
-                    "magnitude must be at most {MAX_FRAME_DISPLACEMENT} m"
-                ))
-            }
-            "frameVelocity.y" | "frameVelocity.z" if value.abs() > MAX_FRAME_VELOCITY => refuse(
-                format!("magnitude must be at most {MAX_FRAME_VELOCITY} m/s"),
-            ),
-            "trackIrregularity" if value.abs() > MAX_TRACK_IRREGULARITY => refuse(format!(
-                "magnitude must be at most {MAX_TRACK_IRREGULARITY} m"
-            )),
-            "trackIrregularityRate" if value.abs() > MAX_TRACK_IRREGULARITY_RATE => refuse(
-                format!("magnitude must be at most {MAX_TRACK_IRREGULARITY_RATE} m/s"),
-            ),
-            "wheelRailForce.input" if !(0.0..=MAX_WHEEL_RAIL_FORCE).contains(&value) => refuse(
-                format!("must lie in [0, {MAX_WHEEL_RAIL_FORCE}] N (a rail can only push)"),
-            ),
-            _ => Ok(()),
+    /// Checks one input value against its accepted range ([`Input::range`]); the caller keeps
+    /// the previous value on error.
+    pub fn check(input: Input, value: f64) -> Result<(), ModelError> {
+        match range_rule(value, input.range(), input.unit()) {
+            None => Ok(()),
+            Some(rule) => Err(ModelError::InvalidInput { input, value, rule }),
         }
     }
 
     /// Checks all inputs.
     pub fn validate(&self) -> Result<(), ModelError> {
-        Self::check("shaftSpeed", self.shaft_speed)?;
-        Self::check("carBodyLoad", self.car_body_load)?;
-        Self::check("frameDisplacement.y", self.frame_displacement[0])?;
-        Self::check("frameDisplacement.z", self.frame_displacement[1])?;
-        Self::check("frameVelocity.y", self.frame_velocity[0])?;
-        Self::check("frameVelocity.z", self.frame_velocity[1])?;
-        Self::check("trackIrregularity", self.track_irregularity)?;
-        Self::check("trackIrregularityRate", self.track_irregularity_rate)?;
-        Self::check("wheelRailForce.input", self.wheel_rail_force)
+        Input::ALL
+            .iter()
+            .zip(self.to_array())
+            .try_for_each(|(&input, value)| Self::check(input, value))
+    }
+}
+
+/// The rule a value breaks if it is not finite or lies outside `[lo, hi]` (`unit` for the
+/// message), or `None`. One wording for the model's own input check and the FMI layer's check
+/// against the declared `min` and `max`.
+pub fn range_rule(value: f64, (lo, hi): (f64, f64), unit: &str) -> Option<String> {
+    let unit = if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
+    if !value.is_finite() {
+        Some("must be finite".into())
+    } else if (lo..=hi).contains(&value) {
+        None
+    } else if lo == -hi {
+        Some(format!("magnitude must be at most {hi}{unit}"))
+    } else {
+        Some(format!("must lie in [{lo}, {hi}]{unit}"))
+    }
+}
+
+/// The parameters, one per field of [`Parameters`], as the model names them in its refusals
+/// ([`ModelError::InvalidParameter`]). The FMI layer maps each to its FMI variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Parameter {
+    RollerCount,
+    RollerDiameter,
+    RollerLength,
+    InnerRacewayDiameter,
+    OuterRacewayDiameter,
+    RollerMass,
+    InnerRingMass,
+    OuterRingMass,
+    YoungsModulus,
+    PoissonRatio,
+    ContactDamping,
+    ContactDampingModel,
+    ContactDampingRatio,
+    SupportStiffness,
+    SupportDamping,
+    WheelRadius,
+    SubstepSize,
+    ContactStiffnessOverride,
+    WheelRailConstantOverride,
+    StaticWheelLoadOverride,
+    TractionEnabled,
+    FirstRollerAzimuth,
+    OuterRaceDefectWidth,
+    OuterRaceDefectPosition,
+    InnerRaceDefectWidth,
+    InnerRaceDefectPosition,
+    RollerDefectWidth,
+    RollerDefectRoller,
+    TrackSource,
+    TrackSeed,
+    TrackWavelengthMin,
+    TrackWavelengthMax,
+    TrackLength,
+    WheelRailMode,
+    SensorBandwidth,
+    SensorAntiAliasCutoff,
+}
+
+impl Parameter {
+    /// What the parameter is, in words (with the paper's symbol where it has one).
+    pub fn describe(self) -> &'static str {
+        use Parameter as P;
+        match self {
+            P::RollerCount => "roller count N_b",
+            P::RollerDiameter => "roller diameter d_b",
+            P::RollerLength => "roller length l",
+            P::InnerRacewayDiameter => "inner raceway diameter d_ri",
+            P::OuterRacewayDiameter => "outer raceway diameter d_ro",
+            P::RollerMass => "roller mass m_b",
+            P::InnerRingMass => "inner ring and wheelset mass m_i",
+            P::OuterRingMass => "outer ring and housing mass m_o",
+            P::YoungsModulus => "Young's modulus E",
+            P::PoissonRatio => "Poisson's ratio",
+            P::ContactDamping => "contact damping c_rr",
+            P::ContactDampingModel => "contact damping model",
+            P::ContactDampingRatio => "contact damping ratio",
+            P::SupportStiffness => "support stiffness k_o",
+            P::SupportDamping => "support damping c_o",
+            P::WheelRadius => "wheel radius",
+            P::SubstepSize => "RK4 substep size",
+            P::ContactStiffnessOverride => "contact stiffness override",
+            P::WheelRailConstantOverride => "wheel-rail constant override",
+            P::StaticWheelLoadOverride => "static wheel load override",
+            P::TractionEnabled => "traction switch",
+            P::FirstRollerAzimuth => "first roller's azimuth",
+            P::OuterRaceDefectWidth => "outer-race defect width",
+            P::OuterRaceDefectPosition => "outer-race defect position",
+            P::InnerRaceDefectWidth => "inner-race defect width",
+            P::InnerRaceDefectPosition => "inner-race defect position",
+            P::RollerDefectWidth => "roller defect width",
+            P::RollerDefectRoller => "defective roller's number",
+            P::TrackSource => "track source",
+            P::TrackSeed => "track seed",
+            P::TrackWavelengthMin => "track's shortest wavelength",
+            P::TrackWavelengthMax => "track's longest wavelength",
+            P::TrackLength => "track length",
+            P::WheelRailMode => "wheel-rail mode",
+            P::SensorBandwidth => "accelerometer bandwidth",
+            P::SensorAntiAliasCutoff => "anti-alias filter cut-off",
+        }
+    }
+}
+
+impl std::fmt::Display for Parameter {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.describe())
     }
 }
 
@@ -406,7 +488,7 @@ impl Parameters {
         let chord = 2.0 * pitch_radius * (std::f64::consts::PI / n).sin();
         if chord <= self.roller_diameter {
             return Err(invalid(
-                "rollerCount",
+                Parameter::RollerCount,
                 n,
                 format!(
                     "{} rollers of diameter {} m do not fit on the pitch circle of diameter {} m \
@@ -420,7 +502,7 @@ impl Parameters {
         let max_clearance = 0.01 * self.roller_diameter;
         if radial_clearance > max_clearance {
             return Err(invalid(
-                "outerRacewayDiameter",
+                Parameter::OuterRacewayDiameter,
                 self.outer_raceway_diameter,
                 format!(
                     "radial clearance d_ro - d_ri - 2 d_b = {radial_clearance:.3e} m exceeds \
@@ -431,7 +513,7 @@ impl Parameters {
         let max_preload = 0.002 * self.roller_diameter;
         if -radial_clearance > max_preload {
             return Err(invalid(
-                "outerRacewayDiameter",
+                Parameter::OuterRacewayDiameter,
                 self.outer_raceway_diameter,
                 format!(
                     "preload -(d_ro - d_ri - 2 d_b) = {:.3e} m exceeds 0.2 % of the roller \
@@ -495,7 +577,7 @@ impl Parameters {
                 "the contact stiffness at these loads".to_string()
             };
             return Err(invalid(
-                "substepSize",
+                Parameter::SubstepSize,
                 self.substep_size,
                 format!("must not exceed the RK4 stability limit {stable_substep:.3e} s of {what}"),
             ));
@@ -560,23 +642,23 @@ impl Parameters {
         let n = self.roller_count;
         if !(3..=MAX_ROLLERS).contains(&n) {
             return Err(invalid(
-                "rollerCount",
+                Parameter::RollerCount,
                 n as f64,
                 format!("must lie in 3..={MAX_ROLLERS}"),
             ));
         }
         let positive = [
-            ("rollerDiameter", self.roller_diameter),
-            ("rollerLength", self.roller_length),
-            ("innerRacewayDiameter", self.inner_raceway_diameter),
-            ("outerRacewayDiameter", self.outer_raceway_diameter),
-            ("rollerMass", self.roller_mass),
-            ("innerRingMass", self.inner_ring_mass),
-            ("outerRingMass", self.outer_ring_mass),
-            ("youngsModulus", self.youngs_modulus),
-            ("supportStiffness", self.support_stiffness),
-            ("wheelRadius", self.wheel_radius),
-            ("substepSize", self.substep_size),
+            (Parameter::RollerDiameter, self.roller_diameter),
+            (Parameter::RollerLength, self.roller_length),
+            (Parameter::InnerRacewayDiameter, self.inner_raceway_diameter),
+            (Parameter::OuterRacewayDiameter, self.outer_raceway_diameter),
+            (Parameter::RollerMass, self.roller_mass),
+            (Parameter::InnerRingMass, self.inner_ring_mass),
+            (Parameter::OuterRingMass, self.outer_ring_mass),
+            (Parameter::YoungsModulus, self.youngs_modulus),
+            (Parameter::SupportStiffness, self.support_stiffness),
+            (Parameter::WheelRadius, self.wheel_radius),
+            (Parameter::SubstepSize, self.substep_size),
         ];
         for (name, value) in positive {
             if !value.is_finite() || value <= 0.0 {
@@ -584,14 +666,20 @@ impl Parameters {
             }
         }
         let non_negative = [
-            ("contactDamping", self.contact_damping),
-            ("supportDamping", self.support_damping),
-            ("contactStiffnessOverride", self.contact_stiffness_override),
+            (Parameter::ContactDamping, self.contact_damping),
+            (Parameter::SupportDamping, self.support_damping),
             (
-                "wheelRailConstantOverride",
+                Parameter::ContactStiffnessOverride,
+                self.contact_stiffness_override,
+            ),
+            (
+                Parameter::WheelRailConstantOverride,
                 self.wheel_rail_constant_override,
             ),
-            ("staticWheelLoadOverride", self.static_wheel_load_override),
+            (
+                Parameter::StaticWheelLoadOverride,
+                self.static_wheel_load_override,
+            ),
         ];
         for (name, value) in non_negative {
             if !value.is_finite() || value < 0.0 {
@@ -602,7 +690,7 @@ impl Parameters {
             || !(0.0..=MAX_CONTACT_DAMPING_RATIO).contains(&self.contact_damping_ratio)
         {
             return Err(invalid(
-                "contactDampingRatio",
+                Parameter::ContactDampingRatio,
                 self.contact_damping_ratio,
                 format!(
                     "must lie in [0, {MAX_CONTACT_DAMPING_RATIO}] (a damping ratio; 1 is \
@@ -612,22 +700,28 @@ impl Parameters {
         }
         if !self.poisson_ratio.is_finite() || !(0.0..0.5).contains(&self.poisson_ratio) {
             return Err(invalid(
-                "poissonRatio",
+                Parameter::PoissonRatio,
                 self.poisson_ratio,
                 "must lie in [0, 0.5)".into(),
             ));
         }
         if !self.first_roller_azimuth.is_finite() {
             return Err(invalid(
-                "firstRollerAzimuth",
+                Parameter::FirstRollerAzimuth,
                 self.first_roller_azimuth,
                 "must be finite".into(),
             ));
         }
         for (name, width) in [
-            ("outerRaceDefect.width", self.outer_race_defect_width),
-            ("innerRaceDefect.width", self.inner_race_defect_width),
-            ("rollerDefect.width", self.roller_defect_width),
+            (
+                Parameter::OuterRaceDefectWidth,
+                self.outer_race_defect_width,
+            ),
+            (
+                Parameter::InnerRaceDefectWidth,
+                self.inner_race_defect_width,
+            ),
+            (Parameter::RollerDefectWidth, self.roller_defect_width),
         ] {
             if !width.is_finite() || width < 0.0 || width >= self.roller_diameter {
                 return Err(invalid(
@@ -643,11 +737,11 @@ impl Parameters {
         }
         for (name, angle) in [
             (
-                "outerRaceDefect.angularPosition",
+                Parameter::OuterRaceDefectPosition,
                 self.outer_race_defect_position,
             ),
             (
-                "innerRaceDefect.angularPosition",
+                Parameter::InnerRaceDefectPosition,
                 self.inner_race_defect_position,
             ),
         ] {
@@ -657,25 +751,29 @@ impl Parameters {
         }
         if !(1..=n).contains(&self.roller_defect_roller) {
             return Err(invalid(
-                "rollerDefect.roller",
+                Parameter::RollerDefectRoller,
                 self.roller_defect_roller as f64,
-                format!("must lie in 1..=rollerCount ({n})"),
+                format!("must lie in 1..={n} (1..=the {})", Parameter::RollerCount),
             ));
         }
         self.check_track()?;
         if self.outer_raceway_diameter <= self.inner_raceway_diameter {
             return Err(invalid(
-                "outerRacewayDiameter",
+                Parameter::OuterRacewayDiameter,
                 self.outer_raceway_diameter,
                 format!(
-                    "must exceed innerRacewayDiameter = {} m",
+                    "must exceed the {} = {} m",
+                    Parameter::InnerRacewayDiameter,
                     self.inner_raceway_diameter
                 ),
             ));
         }
         for (name, value) in [
-            ("sensor.bandwidth", self.sensor_bandwidth),
-            ("sensor.antiAliasCutoff", self.sensor_anti_alias_cutoff),
+            (Parameter::SensorBandwidth, self.sensor_bandwidth),
+            (
+                Parameter::SensorAntiAliasCutoff,
+                self.sensor_anti_alias_cutoff,
+            ),
         ] {
             if !value.is_finite() || !(MIN_SENSOR_FREQUENCY..=MAX_SENSOR_FREQUENCY).contains(&value)
             {
@@ -691,7 +789,7 @@ impl Parameters {
         }
         if !(MIN_SUBSTEP..=1e-3).contains(&self.substep_size) {
             return Err(invalid(
-                "substepSize",
+                Parameter::SubstepSize,
                 self.substep_size,
                 format!(
                     "must lie in [{MIN_SUBSTEP:e}, 1e-3] s (below 1 ns a millisecond takes a \
@@ -713,23 +811,29 @@ impl Parameters {
         );
         if !min.is_finite() || min < 0.01 {
             return Err(invalid(
-                "track.wavelengthMin",
+                Parameter::TrackWavelengthMin,
                 min,
                 "must be finite and >= 0.01 m".into(),
             ));
         }
         if !max.is_finite() || max <= min {
             return Err(invalid(
-                "track.wavelengthMax",
+                Parameter::TrackWavelengthMax,
                 max,
-                format!("must be finite and > track.wavelengthMin = {min} m"),
+                format!(
+                    "must be finite and > the {} = {min} m",
+                    Parameter::TrackWavelengthMin
+                ),
             ));
         }
         if !length.is_finite() || length < max {
             return Err(invalid(
-                "track.length",
+                Parameter::TrackLength,
                 length,
-                format!("must be finite and >= track.wavelengthMax = {max} m"),
+                format!(
+                    "must be finite and >= the {} = {max} m",
+                    Parameter::TrackWavelengthMax
+                ),
             ));
         }
         let spec = TrackSpec {
@@ -741,18 +845,19 @@ impl Parameters {
         };
         if spec.sample_count() > MAX_TRACK_SAMPLES {
             return Err(invalid(
-                "track.length",
+                Parameter::TrackLength,
                 length,
                 format!(
-                    "needs {} samples (16 per track.wavelengthMin); at most {MAX_TRACK_SAMPLES} \
-                     are allowed: shorten the track or raise track.wavelengthMin",
-                    spec.sample_count()
+                    "needs {} samples (16 per shortest wavelength); at most \
+                     {MAX_TRACK_SAMPLES} are allowed: shorten the track or raise the {}",
+                    spec.sample_count(),
+                    Parameter::TrackWavelengthMin
                 ),
             ));
         }
         if spec.band().is_empty() {
             return Err(invalid(
-                "track.wavelengthMax",
+                Parameter::TrackWavelengthMax,
                 max,
                 format!("no spectral line of a {length} m track lies in [{min}, {max}] m"),
             ));
@@ -766,8 +871,12 @@ impl Parameters {
     }
 }
 
-fn invalid(name: &'static str, value: f64, rule: String) -> ModelError {
-    ModelError::InvalidParameter { name, value, rule }
+fn invalid(parameter: Parameter, value: f64, rule: String) -> ModelError {
+    ModelError::InvalidParameter {
+        parameter,
+        value,
+        rule,
+    }
 }
 
 #[cfg(test)]
@@ -798,110 +907,112 @@ mod tests {
 
     #[test]
     fn refusals_name_the_parameter() {
-        let cases: Vec<(Parameters, &str)> = vec![
+        let cases: Vec<(Parameters, Parameter)> = vec![
             (
                 Parameters {
                     roller_count: 2,
                     ..Default::default()
                 },
-                "rollerCount",
+                Parameter::RollerCount,
             ),
             (
                 Parameters {
                     roller_count: 30,
                     ..Default::default()
                 },
-                "rollerCount",
+                Parameter::RollerCount,
             ),
             (
                 Parameters {
                     roller_mass: -1.0,
                     ..Default::default()
                 },
-                "rollerMass",
+                Parameter::RollerMass,
             ),
             (
                 Parameters {
                     youngs_modulus: f64::NAN,
                     ..Default::default()
                 },
-                "youngsModulus",
+                Parameter::YoungsModulus,
             ),
             (
                 Parameters {
                     outer_raceway_diameter: 0.220,
                     ..Default::default()
                 },
-                "outerRacewayDiameter",
+                Parameter::OuterRacewayDiameter,
             ),
             (
                 Parameters {
                     outer_raceway_diameter: 0.2159,
                     ..Default::default()
                 },
-                "outerRacewayDiameter",
+                Parameter::OuterRacewayDiameter,
             ),
             (
                 Parameters {
                     substep_size: 1e-4,
                     ..Default::default()
                 },
-                "substepSize",
+                Parameter::SubstepSize,
             ),
             (
                 Parameters {
                     outer_race_defect_width: 0.026,
                     ..Default::default()
                 },
-                "outerRaceDefect.width",
+                Parameter::OuterRaceDefectWidth,
             ),
             (
                 Parameters {
                     inner_race_defect_width: -1e-3,
                     ..Default::default()
                 },
-                "innerRaceDefect.width",
+                Parameter::InnerRaceDefectWidth,
             ),
             (
                 Parameters {
                     roller_defect_width: f64::INFINITY,
                     ..Default::default()
                 },
-                "rollerDefect.width",
+                Parameter::RollerDefectWidth,
             ),
             (
                 Parameters {
                     roller_defect_roller: 18,
                     ..Default::default()
                 },
-                "rollerDefect.roller",
+                Parameter::RollerDefectRoller,
             ),
             (
                 Parameters {
                     roller_defect_roller: 0,
                     ..Default::default()
                 },
-                "rollerDefect.roller",
+                Parameter::RollerDefectRoller,
             ),
             (
                 Parameters {
                     outer_race_defect_position: f64::NAN,
                     ..Default::default()
                 },
-                "outerRaceDefect.angularPosition",
+                Parameter::OuterRaceDefectPosition,
             ),
             (
                 Parameters {
                     poisson_ratio: 0.5,
                     ..Default::default()
                 },
-                "poissonRatio",
+                Parameter::PoissonRatio,
             ),
         ];
         for (parameters, expected) in cases {
             match parameters.derive(21_250.0) {
-                Err(ModelError::InvalidParameter { name, .. }) => assert_eq!(name, expected),
-                other => panic!("{expected}: expected a refusal, got {other:?}"),
+                Err(ModelError::InvalidParameter { parameter, .. }) => {
+                    assert_eq!(parameter, expected)
+                }
+                other => panic!("{expected:?}: expected a refusal, got {other:?}"),
             }
         }
     }

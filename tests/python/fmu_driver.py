@@ -7,8 +7,8 @@ time of step n computed as start + n * h (never accumulated).
 
 from __future__ import annotations
 
-import itertools
-from ctypes import CDLL, CFUNCTYPE, c_char_p, c_int, c_void_p, cast
+import sys
+from ctypes import cast
 from pathlib import Path
 
 from fmpy import read_model_description
@@ -25,46 +25,10 @@ from fmpy.fmi2 import (
 STEP = 1e-4
 
 
-# The logger: the C-variadic shim of tests/c/logger_shim.c (built by `make shim`), which formats
-# each message and passes it to one non-variadic sink per process; the sink below dispatches by
-# componentEnvironment to the handler registered for it. (A ctypes callback cannot be variadic,
-# and calling a non-variadic one through the variadic fmi2CallbackLogger is undefined behaviour.)
-#
-# Not fmpy.logging.addLoggerProxy: its native proxy keeps ONE process-wide pointer to the Python
-# logger, and fmpy's own default callbacks also go through that proxy. Registering a short-lived
-# logger there left the default callbacks calling a freed ctypes function once the test that
-# owned it had finished: a segfault in a later test, depending on test order.
-SHIM_PATH = Path(__file__).resolve().parents[2] / "target" / "shim" / "liblogger_shim.so"
-_SINK_TYPE = CFUNCTYPE(None, c_void_p, c_char_p, c_int, c_char_p, c_char_p, c_char_p)
-_HANDLERS: dict[int, object] = {}
-_next_environment = itertools.count(0x4C0600)
-
-
-def _dispatch(environment, instance_name, status, category, message_format, message):
-    handler = _HANDLERS.get(environment or 0)
-    if handler is not None:
-        handler(environment, instance_name, status, category, message_format, message)
-
-
-_SINK = _SINK_TYPE(_dispatch)
-_SHIM = None
-
-
-def shim_logger(handler, environment: int | None = None) -> tuple[int, int]:
-    """(address of the shim logger, componentEnvironment) for an instance whose log calls go to
-    ``handler(environment, instance_name, status, category, format, formatted_message)``; a new
-    environment value unless one is given."""
-    global _SHIM
-    if _SHIM is None:
-        if not SHIM_PATH.is_file():
-            raise RuntimeError(f"{SHIM_PATH} not found: build it with `make shim` (make test does)")
-        _SHIM = CDLL(str(SHIM_PATH))
-        _SHIM.logger_shim_set_sink.argtypes = [_SINK_TYPE]
-        _SHIM.logger_shim_set_sink(_SINK)
-    if environment is None:
-        environment = next(_next_environment)
-    _HANDLERS[environment] = handler
-    return cast(_SHIM.logger_shim, c_void_p).value, environment
+# The logger: examples/fmi_logger.py (the C-variadic shim of tests/c/logger_shim.c and its one
+# sink per process), shared with the examples' run pool.
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "examples"))
+from fmi_logger import shim_logger  # noqa: E402
 
 
 class LogCapture:
