@@ -3,6 +3,7 @@
 //! δ^(10/9) and e^x come from [`FastMath`]'s tables (within 3 ulp of exact; see there), which
 //! is why the laws are methods of [`ContactLaws`].
 
+use super::elementary;
 use super::fastmath::{FastMath, tables};
 
 /// Coefficients of the traction law k(v) = (A + B v) e^(−C v) + D, v = |slip| in m/s (Eq. 6).
@@ -101,7 +102,7 @@ impl ContactLaws {
 /// Potential energy of the Hertz contact, ∫₀^δ K_c s^(10/9) ds = (9/19) K_c δ^(19/9) [J].
 pub fn hertz_energy(stiffness: f64, deflection: f64) -> f64 {
     if deflection > 0.0 {
-        9.0 / 19.0 * stiffness * deflection.powf(19.0 / 9.0)
+        9.0 / 19.0 * stiffness * elementary::pow(deflection, 19.0 / 9.0)
     } else {
         0.0
     }

@@ -6,6 +6,7 @@
 //! extends in the +θ direction. The angle into the zone is taken with `rem_euclid` of the
 //! difference, so it never goes negative (the paper's Eq. 18, a difference of two `mod`s, can).
 
+use super::elementary;
 use serde::{Deserialize, Serialize};
 
 /// The geometry of one defect as it acts on one contact.
@@ -32,7 +33,7 @@ impl DefectShape {
     pub fn profile(&self, angle: f64) -> (f64, f64) {
         if angle <= self.extent {
             let k = std::f64::consts::PI / self.extent;
-            let (s, c) = (k * angle).sin_cos();
+            let (s, c) = elementary::sin_cos(k * angle);
             (self.depth * s, self.depth * k * c)
         } else {
             (0.0, 0.0)

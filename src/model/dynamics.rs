@@ -35,6 +35,7 @@ use serde::{Deserialize, Serialize};
 
 use super::contact::{ContactDamping, ContactLaws, hertz_energy};
 use super::defects::{Defects, inner_race_angle, outer_race_angle, roller_angles};
+use super::elementary;
 use super::error::ModelError;
 use super::frequencies::Frequencies;
 use super::input_trajectory::InputDerivatives;
@@ -238,7 +239,7 @@ impl Constants {
             support_stiffness: parameters.support_stiffness,
             support_damping: parameters.support_damping,
             wheel_rail_constant: derived.wheel_rail_constant,
-            static_load_two_thirds: derived.static_wheel_load.powf(2.0 / 3.0),
+            static_load_two_thirds: elementary::pow(derived.static_wheel_load, 2.0 / 3.0),
             traction: parameters.traction_enabled,
             defects: Defects {
                 outer: (parameters.outer_race_defect_width > 0.0).then_some((
@@ -303,7 +304,7 @@ impl Constants {
             }
             WheelRailMode::External => (
                 inputs.wheel_rail_force,
-                inputs.wheel_rail_force.cbrt().powi(2),
+                elementary::pow(inputs.wheel_rail_force, 2.0 / 3.0),
             ),
         }
     }
@@ -429,7 +430,7 @@ impl AzimuthCache {
             let anchor = (t * (1.0 / ANCHOR_SPACING)).round() * ANCHOR_SPACING;
             // NaN never equals itself: a new cache computes every anchor.
             if anchor != self.anchor[j] {
-                let (s, c) = anchor.sin_cos();
+                let (s, c) = elementary::sin_cos(anchor);
                 self.anchor[j] = anchor;
                 self.sin[j] = s;
                 self.cos[j] = c;
@@ -442,7 +443,7 @@ impl AzimuthCache {
     pub fn sin_cos(&self, j: usize, theta: f64) -> (f64, f64) {
         let d = theta - self.anchor[j];
         if d.abs() > 1e-3 {
-            return theta.sin_cos();
+            return elementary::sin_cos(theta);
         }
         let d2 = d * d;
         let sin_d = d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
@@ -783,7 +784,7 @@ pub(super) fn derivatives(
     for j in 0..n {
         (sin[j], cos[j]) = match azimuths {
             Some(cache) => cache.sin_cos(j, azimuth[j]),
-            None => azimuth[j].sin_cos(),
+            None => elementary::sin_cos(azimuth[j]),
         };
     }
     // Pass 2: roller centres and velocities relative to the outer ring, ṙ e_r + r θ̇ e_θ.
@@ -1293,7 +1294,7 @@ impl Model {
         let (yr, zr) = (y[INNER_Y] - y[OUTER_Y], y[INNER_Z] - y[OUTER_Z]);
         for j in 0..l.n {
             let (r, rdot, thdot) = (y[l.radius(j)], y[l.radial_rate(j)], y[l.orbital_rate(j)]);
-            let (s, co) = y[l.azimuth(j)].sin_cos();
+            let (s, co) = elementary::sin_cos(y[l.azimuth(j)]);
             p[j] = [r * co, r * s];
             let v = [
                 y[OUTER_VY] + rdot * co - r * thdot * s,

@@ -23,6 +23,7 @@ use super::defects::{inner_race_angle, outer_race_angle, roller_angles};
 use super::dynamics::{
     Constants, INNER_VZ, INNER_Y, INNER_Z, Model, OUTER_VZ, OUTER_Y, OUTER_Z, wheel_rail_force,
 };
+use super::elementary;
 use super::error::ModelError;
 use super::input_trajectory::{Input, InputDerivatives};
 use super::parameters::{GRAVITY, Inputs, MAX_ROLLERS, WheelRailMode};
@@ -83,7 +84,7 @@ struct RollerAtRest {
 impl RollerAtRest {
     fn new(c: &Constants, j: usize, azimuth: f64) -> Self {
         let mut roller = RollerAtRest {
-            sin_cos: azimuth.sin_cos(),
+            sin_cos: elementary::sin_cos(azimuth),
             ..Default::default()
         };
         if let Some((shape, position)) = c.defects.outer {
@@ -113,7 +114,8 @@ fn roller_radius(
     gravity: f64,
     inner_centre: [f64; 2],
 ) -> f64 {
-    let span = c.roller_radius * 0.05 + inner_centre[0].hypot(inner_centre[1]);
+    let span = c.roller_radius * 0.05
+        + (inner_centre[0] * inner_centre[0] + inner_centre[1] * inner_centre[1]).sqrt();
     let (mut lo, mut hi) = (c.pitch_radius - span, c.pitch_radius + span);
     let force = |r: f64| {
         let centrifugal = c.roller_mass * r * orbital_speed * orbital_speed;
@@ -246,8 +248,8 @@ impl Model {
             + (p0 - inputs.car_body_load - total_weight) / c.support_stiffness;
         let radial_load = (p0 - c.inner_mass * start.gravity).abs();
         let q_max = 4.08 * radial_load / n as f64;
-        let approach =
-            2.0 * (q_max / c.contact.stiffness).powf(0.9) + 0.5 * self.derived.radial_clearance;
+        let approach = 2.0 * elementary::pow(q_max / c.contact.stiffness, 0.9)
+            + 0.5 * self.derived.radial_clearance;
         let mut x = Vector4::new(
             inputs.frame_displacement[0],
             support_z,
@@ -337,7 +339,7 @@ impl Model {
         // G (P_start^(2/3) − P0^(2/3)) (= TI(0) on a rail that does not accelerate).
         let irregularity = c.track_irregularity(&inputs, 0.0);
         self.reference_z = x[3] - irregularity
-            + c.wheel_rail_constant * (p0.powf(2.0 / 3.0) - c.static_load_two_thirds);
+            + c.wheel_rail_constant * (elementary::pow(p0, 2.0 / 3.0) - c.static_load_two_thirds);
         debug_assert!(
             c.wheel_rail_mode == WheelRailMode::External
                 || (wheel_rail_force(c.wheel_rail_bracket(irregularity, x[3], self.reference_z))

@@ -8,6 +8,8 @@
 //! within 7e-16 of δ·∛∛δ, 3 ulp, closer than libm's `powf(10.0 / 9.0)`, which is off by up to
 //! 2e-15 for δ from 1 fm to 10 mm, and more below, because 10/9 is rounded to a double).
 
+use super::fastmath_constants::{NINTH_ROOT_OF_CENTRE, TWO_TO_NINTHS, TWO_TO_SIXTY_FOURTHS};
+
 /// Mantissa bits that select a table entry: 2^6 = 64 entries.
 const TABLE_BITS: u32 = 6;
 const TABLE_SIZE: usize = 1 << TABLE_BITS;
@@ -19,7 +21,8 @@ const EXPONENT_BIAS: i64 = 1023;
 const ROUNDING_SHIFT: f64 = 6_755_399_441_055_744.0;
 
 /// Tables for [`FastMath::ten_ninths_power`] and [`FastMath::exp`] (17 KiB), made once per
-/// process by [`tables`] and shared by all models (static memory, not heap: nothing to free when
+/// process by [`tables`] from the correctly rounded constants of `fastmath_constants.rs` (no
+/// libm: the same bits on every platform) and shared by all models (static memory, not heap: nothing to free when
 /// the FMU is unloaded).
 #[derive(Clone, PartialEq)]
 pub struct FastMath {
@@ -76,13 +79,14 @@ impl FastMath {
         {
             let e = biased as i64 - EXPONENT_BIAS;
             let (q, s) = (e.div_euclid(9), e.rem_euclid(9));
-            *value = (s as f64 / 9.0).exp2() * (q as f64).exp2();
+            // 2^q exactly (|q| ≤ 114), times the correctly rounded 2^(s/9).
+            *value = TWO_TO_NINTHS[s as usize] * f64::from_bits(((q + EXPONENT_BIAS) as u64) << 52);
         }
         FastMath {
-            ninth_root_of_centre: std::array::from_fn(|i| centre(i).powf(1.0 / 9.0)),
+            ninth_root_of_centre: NINTH_ROOT_OF_CENTRE,
             inverse_centre: std::array::from_fn(|i| 1.0 / centre(i)),
             ninth_root_of_exponent,
-            two_power: std::array::from_fn(|i| (i as f64 / TABLE_SIZE as f64).exp2()),
+            two_power: TWO_TO_SIXTY_FOURTHS,
         }
     }
 
@@ -145,6 +149,27 @@ impl FastMath {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The generated constants are what they claim (within 4 ulp of the project's own x^y,
+    /// which is itself within 4 ulp; the generator rounds correctly): a guard against an edited
+    /// file. tests/python/test_package.py re-runs the generator.
+    #[test]
+    fn generated_constants_are_the_powers() {
+        use crate::model::elementary::pow;
+        let close = |a: f64, b: f64| (a - b).abs() <= 4.0 * f64::EPSILON * b;
+        for (i, &v) in NINTH_ROOT_OF_CENTRE.iter().enumerate() {
+            let c = 1.0 + (i as f64 + 0.5) / TABLE_SIZE as f64;
+            assert!(close(v, pow(c, 1.0 / 9.0)), "centre {i}");
+        }
+        for (s, &v) in TWO_TO_NINTHS.iter().enumerate() {
+            assert!(close(v, pow(2.0, s as f64 / 9.0)), "2^({s}/9)");
+        }
+        for (i, &v) in TWO_TO_SIXTY_FOURTHS.iter().enumerate() {
+            assert!(close(v, pow(2.0, i as f64 / 64.0)), "2^({i}/64)");
+        }
+        assert_eq!(TWO_TO_NINTHS[0], 1.0);
+        assert_eq!(TWO_TO_SIXTY_FOURTHS[0], 1.0);
+    }
 
     /// Largest relative difference of `f` from `reference` over `xs`, and where.
     fn worst(f: impl Fn(f64) -> f64, reference: impl Fn(f64) -> f64, xs: &[f64]) -> (f64, f64) {

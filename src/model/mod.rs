@@ -8,9 +8,11 @@
 mod contact;
 mod defects;
 mod dynamics;
+pub mod elementary;
 mod equilibrium;
 mod error;
 mod fastmath;
+mod fastmath_constants;
 mod frequencies;
 mod input_trajectory;
 mod integrator;

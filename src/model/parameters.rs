@@ -6,6 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::defects::{DefectShape, Race, race_defect, roller_defect};
+use super::elementary::{self, pow};
 use super::error::ModelError;
 use super::input_trajectory::Input;
 use super::sensor::SensorChain;
@@ -445,20 +446,20 @@ pub struct Derived {
 /// δ[mm] = 1e3 δ[m] converts to SI.
 pub fn palmgren_contact_stiffness(length: f64, youngs_modulus: f64, poisson_ratio: f64) -> f64 {
     let length_mm = length * 1e3;
-    let per_mm = PALMGREN_COEFFICIENT.powf(-10.0 / 9.0) * length_mm.powf(8.0 / 9.0);
-    let si = per_mm * 1e3_f64.powf(10.0 / 9.0);
+    let per_mm = pow(PALMGREN_COEFFICIENT, -10.0 / 9.0) * pow(length_mm, 8.0 / 9.0);
+    let si = per_mm * pow(1e3, 10.0 / 9.0);
     let reduced_modulus = youngs_modulus / (1.0 - poisson_ratio * poisson_ratio);
     si * reduced_modulus / PALMGREN_REFERENCE_MODULUS
 }
 
 /// Zhai's conical-tread wheel–rail constant G [m/N^(2/3)] for wheel radius R [m] (docs/model.md §4).
 pub fn zhai_wheel_rail_constant(wheel_radius: f64) -> f64 {
-    ZHAI_CONICAL_COEFFICIENT * wheel_radius.powf(ZHAI_CONICAL_EXPONENT)
+    ZHAI_CONICAL_COEFFICIENT * pow(wheel_radius, ZHAI_CONICAL_EXPONENT)
 }
 
 /// Small-signal stiffness dQ/dδ = (10/9) K_c^(9/10) Q^(1/10) of the Hertz line contact at load Q.
 pub fn contact_tangent_stiffness(contact_stiffness: f64, load: f64) -> f64 {
-    10.0 / 9.0 * contact_stiffness.powf(0.9) * load.max(1.0).powf(0.1)
+    10.0 / 9.0 * pow(contact_stiffness, 0.9) * pow(load.max(1.0), 0.1)
 }
 
 /// |ω h| below which classical RK4 is stable for an undamped oscillator is 2.785; we keep a
@@ -485,7 +486,7 @@ impl Parameters {
         let n = self.roller_count as f64;
 
         // Rollers must fit on the pitch circle: neighbour centre distance > d_b.
-        let chord = 2.0 * pitch_radius * (std::f64::consts::PI / n).sin();
+        let chord = 2.0 * pitch_radius * elementary::sin(std::f64::consts::PI / n);
         if chord <= self.roller_diameter {
             return Err(invalid(
                 Parameter::RollerCount,
@@ -542,7 +543,7 @@ impl Parameters {
 
         // Stability of RK4 for a roller between two contacts at a generous peak load
         // (10 × the mean load per roller, preload included).
-        let preload_load = contact_stiffness * (-radial_clearance / 2.0).max(0.0).powf(10.0 / 9.0);
+        let preload_load = contact_stiffness * pow((-radial_clearance / 2.0).max(0.0), 10.0 / 9.0);
         let peak_load = 10.0 * static_wheel_load / n + preload_load;
         let k = contact_tangent_stiffness(contact_stiffness, peak_load);
         let omega_roller = (2.0 * k / self.roller_mass).sqrt();

@@ -26,6 +26,8 @@
 //! sits at rest on the initial acceleration (x_k = a(0), x_k' = 0): the filters start in steady
 //! state at the equilibrium.
 
+use super::elementary;
+
 /// States of the measurement chain: 2 axes × 3 sections × (value, rate).
 pub const SENSOR_STATES: usize = 12;
 const SECTIONS: usize = 3;
@@ -64,8 +66,8 @@ impl SensorChain {
         SensorChain {
             sections: [
                 Section::new(bandwidth, std::f64::consts::FRAC_1_SQRT_2),
-                Section::new(cutoff, eighth.cos()),
-                Section::new(cutoff, (3.0 * eighth).cos()),
+                Section::new(cutoff, elementary::cos(eighth)),
+                Section::new(cutoff, elementary::cos(3.0 * eighth)),
             ],
             fastest: std::f64::consts::TAU * bandwidth.max(cutoff),
         }

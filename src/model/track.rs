@@ -11,8 +11,9 @@
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha20Rng;
-use rustfft::{FftPlanner, num_complex::Complex};
 use serde::{Deserialize, Serialize};
+
+use super::elementary;
 
 /// Cut-off spatial frequency Ω_c of Eq. 25 [rad/m].
 pub const OMEGA_C: f64 = 0.8246;
@@ -118,24 +119,28 @@ impl TrackProfile {
         let n = spec.sample_count();
         let d_omega = std::f64::consts::TAU / spec.length;
         let mut rng = ChaCha20Rng::seed_from_u64(spec.seed);
-        let mut spectrum = vec![Complex::new(0.0, 0.0); n];
+        let mut re = vec![0.0; n];
+        let mut im = vec![0.0; n];
         // One phase per line of the whole half-spectrum, drawn in order, so that the phase of a
         // line does not depend on the band chosen.
-        for (k, line) in spectrum.iter_mut().enumerate().take(n / 2).skip(1) {
+        for k in 1..n / 2 {
             let phase: f64 = rng.random::<f64>() * std::f64::consts::TAU;
             if spec.band().contains(&k) {
                 let omega = k as f64 * d_omega;
                 let amplitude = (2.0 * german_vertical_psd(omega, spec.roughness) * d_omega).sqrt();
-                *line = Complex::from_polar(amplitude / 2.0, phase);
+                let (sin, cos) = elementary::sin_cos(phase);
+                re[k] = amplitude / 2.0 * cos;
+                im[k] = amplitude / 2.0 * sin;
             }
         }
         for k in 1..n / 2 {
-            spectrum[n - k] = spectrum[k].conj();
+            re[n - k] = re[k];
+            im[n - k] = -im[k];
         }
-        FftPlanner::new().plan_fft_inverse(n).process(&mut spectrum);
+        inverse_fft(&mut re, &mut im);
         TrackProfile {
             spacing: spec.length / n as f64,
-            values: spectrum.iter().map(|c| c.re).collect(),
+            values: re,
         }
     }
 
@@ -182,9 +187,78 @@ impl TrackProfile {
     }
 }
 
+/// The unnormalised inverse DFT x_n = Σ_k X_k e^(+2πi kn/N) in place, for N a power of two
+/// (iterative radix-2, decimation in time). Written here rather than taken from an FFT crate so
+/// that its twiddle factors come from [`elementary::sin_cos`]: the same bits on every platform.
+fn inverse_fft(re: &mut [f64], im: &mut [f64]) {
+    let n = re.len();
+    assert!(n.is_power_of_two() && im.len() == n);
+    let bits = n.trailing_zeros();
+    // Bit-reversed order.
+    for i in 0..n {
+        let j = if bits == 0 {
+            0
+        } else {
+            i.reverse_bits() >> (usize::BITS - bits)
+        };
+        if j > i {
+            re.swap(i, j);
+            im.swap(i, j);
+        }
+    }
+    // Twiddles e^(+2πi k/N), k < N/2; k/N is exact, so each angle is rounded once.
+    let twiddles: Vec<(f64, f64)> = (0..n / 2)
+        .map(|k| {
+            let (s, c) = elementary::sin_cos(std::f64::consts::TAU * (k as f64 / n as f64));
+            (c, s)
+        })
+        .collect();
+    let mut half = 1;
+    while half < n {
+        let stride = n / (2 * half);
+        for start in (0..n).step_by(2 * half) {
+            for k in 0..half {
+                let (wr, wi) = twiddles[k * stride];
+                let (a, b) = (start + k, start + k + half);
+                let tr = re[b] * wr - im[b] * wi;
+                let ti = re[b] * wi + im[b] * wr;
+                re[b] = re[a] - tr;
+                im[b] = im[a] - ti;
+                re[a] += tr;
+                im[a] += ti;
+            }
+        }
+        half *= 2;
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The own inverse FFT against rustfft's (a test-only dependency) on random data.
+    #[test]
+    fn inverse_fft_matches_rustfft() {
+        use rustfft::{FftPlanner, num_complex::Complex};
+        let mut rng = ChaCha20Rng::seed_from_u64(7);
+        for n in [1, 2, 8, 1024, 1 << 16] {
+            let input: Vec<(f64, f64)> = (0..n)
+                .map(|_| (rng.random::<f64>() - 0.5, rng.random::<f64>() - 0.5))
+                .collect();
+            let (mut re, mut im): (Vec<f64>, Vec<f64>) = input.iter().copied().unzip();
+            inverse_fft(&mut re, &mut im);
+            let mut reference: Vec<Complex<f64>> =
+                input.iter().map(|&(r, i)| Complex::new(r, i)).collect();
+            FftPlanner::new()
+                .plan_fft_inverse(n)
+                .process(&mut reference);
+            let scale = (n as f64).sqrt();
+            for (k, c) in reference.iter().enumerate() {
+                assert!((re[k] - c.re).abs() < 1e-13 * scale, "n {n}, k {k}");
+                assert!((im[k] - c.im).abs() < 1e-13 * scale, "n {n}, k {k}");
+            }
+        }
+    }
 
     fn spec(seed: u64) -> TrackSpec {
         TrackSpec {
