@@ -1,9 +1,11 @@
 # Build, package, demo and check the AxleBoxBearing FMU. GNU make.
 #   make venv   Python environment in .venv (re-run when requirements.txt changes)
-#   make fmu    release library + packager -> target/fmu/AxleBoxBearing.fmu
+#   make fmu    release library + packager -> target/fmu/AxleBoxBearing.fmu (linux64, and win64
+#               when the cross tools are installed: `make windows-tools`)
 #   make demo   simulate the default experiment with fmpy -> results/demo.csv, results/demo.png
 #   make test   everything CI checks (see .ci/run)
 #   make test-valgrind  memcheck over a full lifecycle of the packaged library (C driver)
+#   make test-platforms the linux64 and win64 binaries of the FMU, bit for bit (Wine)
 #   make bench  speed and memory figures (machine described, medians of repetitions), then the
 #               fmpy end-to-end run; ~2 min. `make accuracy`: accuracy-cost study, ~2 min.
 #               `make profile`: callgrind of 0.02 s healthy -> results/callgrind.out;
@@ -22,7 +24,8 @@ LIBRARY := target/release/libaxle_box_bearing.so
 MODEL_DESCRIPTION := modelDescription/modelDescription.xml
 FMU := target/fmu/AxleBoxBearing.fmu
 
-.PHONY: shim venv fmu demo test test-valgrind bench accuracy profile profile-abi clean distclean
+.PHONY: shim venv fmu win64 windows-tools demo test test-valgrind test-platforms bench accuracy \
+	profile profile-abi clean distclean
 
 # The bench executable cargo built (its file name carries a hash).
 BENCH_EXE = $$(cargo bench --bench bench --no-run --message-format=json 2>/dev/null \
@@ -35,11 +38,42 @@ $(VENV_STAMP): requirements.txt constraints.txt
 	$(VENV_PYTHON) -m pip install --disable-pip-version-check --quiet -r requirements.txt -c constraints.txt
 	touch $@
 
-# Always delegated to cargo, which knows when nothing changed.
+# The win64 DLL: cross-built with Debian's rustc-web/cargo-web (Rust 1.96, /usr/bin; the rustup
+# toolchain on PATH builds everything else), the standard library rebuilt from rust-web-src
+# (-Zbuild-std, which needs RUSTC_BOOTSTRAP=1) and mingw-w64 as linker; stripped for shipping.
+# Tested under Wine (wine64). `make windows-tools` installs these Debian packages.
+WIN_PACKAGES := rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64
+WIN_TARGET := x86_64-pc-windows-gnu
+WIN_DIR := target/win64
+WIN_DLL := $(WIN_DIR)/AxleBoxBearing.dll
+# True when every package is installed.
+WIN_TOOLS_PRESENT = [[ $$(dpkg-query -W -f='$${Status}\n' $(WIN_PACKAGES) 2>/dev/null \
+	| grep -c 'install ok installed') == $(words $(WIN_PACKAGES)) ]]
+SUDO := $(if $(filter 0,$(shell id -u)),,sudo)
+
+windows-tools:
+	@if $(WIN_TOOLS_PRESENT); then echo "windows-tools: $(WIN_PACKAGES) installed"; else \
+		$(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install \
+			-y -qq --no-install-recommends $(WIN_PACKAGES) > /dev/null && \
+		echo "windows-tools: installed $(WIN_PACKAGES)"; fi
+
+win64:
+	env RUSTC_BOOTSTRAP=1 RUSTC=/usr/bin/rustc \
+		CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
+		/usr/bin/cargo build --release --lib -p axle_box_bearing --target $(WIN_TARGET) \
+		-Zbuild-std=std,panic_unwind --target-dir $(WIN_DIR)
+	x86_64-w64-mingw32-strip -o $(WIN_DLL) $(WIN_DIR)/$(WIN_TARGET)/release/axle_box_bearing.dll
+
+# Always delegated to cargo, which knows when nothing changed. The win64 DLL goes in when the
+# cross tools are installed; without them the FMU is linux64 only, and make says so.
 fmu:
 	cargo build --release -p axle_box_bearing
+	@if $(WIN_TOOLS_PRESENT); then $(MAKE) --no-print-directory win64; else rm -f $(WIN_DLL); \
+		echo "note: win64 cross tools not installed ($(WIN_PACKAGES)): packaging linux64 only;" \
+			"\`make windows-tools\` installs them"; fi
 	cargo run --release -p fmu-packaging -- \
 		--library $(LIBRARY) \
+		$$(if [[ -f $(WIN_DLL) ]]; then echo --windows-library $(WIN_DLL); fi) \
 		--model-description $(MODEL_DESCRIPTION) \
 		--output $(FMU)
 
@@ -53,7 +87,7 @@ $(SHIM): tests/c/logger_shim.c
 	mkdir -p $(dir $(SHIM))
 	gcc -std=c99 -Wall -Wextra -Werror -O1 -g -shared -fPIC -o $@ $<
 
-test: shim
+test: shim windows-tools
 	cargo fmt --all -- --check
 	cargo clippy --workspace --all-targets -- -D warnings
 	cargo test --release --workspace
@@ -64,6 +98,12 @@ test: shim
 	$(MAKE) venv
 	$(VENV_PYTHON) -m pytest -q tests/python
 	$(MAKE) test-valgrind
+	$(MAKE) test-platforms
+	python3 tools/fastmath_constants.py --check
+
+# Both binaries of the packaged FMU, on Linux and under Wine (tests/platforms.sh).
+test-platforms: fmu
+	tests/platforms.sh $(FMU) $(MODEL_DESCRIPTION) target/platforms
 
 VALGRIND_DIR := target/valgrind
 

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AxleBoxBearing"
-  guid="{efa3b44d-13c1-4104-5af1-585024c1bedd}"
+  guid="{ab15cbec-f33e-783f-b412-828fe0dea607}"
   description="Gupta-type dynamic model of a high-speed-train axle-box cylindrical roller bearing (rollers, rings, housing support, Hertzian wheel-rail contact). Frame: X shaft axis, Y horizontal, Z vertical up; azimuth from +Y towards +Z; load zone at the top."
   version="0.1.0"
   generationTool="AxleBoxBearing (hand-maintained XML; build.rs generates the Rust binding)"
@@ -1008,13 +1008,13 @@
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="38" dependencies="27 28 29 30 31 32"/>
+      <Unknown index="37" dependencies="29 31"/>
+      <Unknown index="38" dependencies="28 30 32"/>
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies="27 198 199"/>
+      <Unknown index="43" dependencies="27"/>
       <Unknown index="44" dependencies="27 198 199"/>
       <Unknown index="45" dependencies="198 199"/>
       <Unknown index="46" dependencies="29 31"/>

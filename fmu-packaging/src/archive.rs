@@ -15,6 +15,8 @@ pub struct Contents<'a> {
     /// The model description, byte for byte (its GUID is a hash of this text).
     pub model_description: &'a [u8],
     pub library: &'a [u8],
+    /// The win64 DLL, if one was built (`binaries/win64/<id>.dll`).
+    pub windows_library: Option<&'a [u8]>,
     pub documentation: &'a str,
     /// Each written as `documentation/<name>`, stored (a PNG is compressed already).
     pub figures: &'a [Figure],
@@ -23,6 +25,11 @@ pub struct Contents<'a> {
 /// Archive path of the shared library for `model_identifier`.
 pub fn library_entry(model_identifier: &str) -> String {
     format!("binaries/linux64/{model_identifier}.so")
+}
+
+/// Archive path of the Windows DLL for `model_identifier`.
+pub fn windows_library_entry(model_identifier: &str) -> String {
+    format!("binaries/win64/{model_identifier}.dll")
 }
 
 /// The archive as bytes.
@@ -39,7 +46,7 @@ fn write_entries<W: Write + Seek>(
     let options = SimpleFileOptions::DEFAULT
         .compression_method(CompressionMethod::Deflated)
         .last_modified_time(DateTime::DEFAULT);
-    let entries: [(String, &[u8], u32); 3] = [
+    let mut entries: Vec<(String, &[u8], u32)> = vec![
         (
             "modelDescription.xml".to_string(),
             contents.model_description,
@@ -50,12 +57,15 @@ fn write_entries<W: Write + Seek>(
             contents.library,
             0o755,
         ),
-        (
-            "documentation/index.html".to_string(),
-            contents.documentation.as_bytes(),
-            0o644,
-        ),
     ];
+    if let Some(dll) = contents.windows_library {
+        entries.push((windows_library_entry(contents.model_identifier), dll, 0o755));
+    }
+    entries.push((
+        "documentation/index.html".to_string(),
+        contents.documentation.as_bytes(),
+        0o644,
+    ));
     for (name, data, mode) in entries {
         writer.start_file(name, options.unix_permissions(mode))?;
         writer.write_all(data)?;
@@ -82,6 +92,7 @@ mod tests {
             model_identifier: "Sample_1",
             model_description: b"<fmiModelDescription/>",
             library: b"\x7fELF not really",
+            windows_library: None,
             documentation: "<html></html>",
             figures,
         })
@@ -122,6 +133,40 @@ mod tests {
             .read_to_end(&mut library)
             .unwrap();
         assert_eq!(library, b"\x7fELF not really");
+    }
+
+    #[test]
+    fn a_windows_library_is_shipped_as_win64_dll() {
+        let bytes = build(&Contents {
+            model_identifier: "Sample_1",
+            model_description: b"<fmiModelDescription/>",
+            library: b"\x7fELF not really",
+            windows_library: Some(b"MZ not really"),
+            documentation: "<html></html>",
+            figures: &[],
+        })
+        .unwrap();
+        let mut archive = zip::ZipArchive::new(Cursor::new(bytes)).unwrap();
+        let names: Vec<String> = archive
+            .file_names()
+            .map(|name| name.unwrap().into_owned())
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "modelDescription.xml",
+                "binaries/linux64/Sample_1.so",
+                "binaries/win64/Sample_1.dll",
+                "documentation/index.html"
+            ]
+        );
+        let mut dll = Vec::new();
+        archive
+            .by_name("binaries/win64/Sample_1.dll")
+            .unwrap()
+            .read_to_end(&mut dll)
+            .unwrap();
+        assert_eq!(dll, b"MZ not really");
     }
 
     #[test]

@@ -26,11 +26,12 @@ use std::process::ExitCode;
 use error::PackagingError;
 
 const USAGE: &str =
-    "usage: fmu-packaging [--library PATH] [--model-description PATH] [--output PATH]
-                     [--validation PATH] [--figure PATH]...
+    "usage: fmu-packaging [--library PATH] [--windows-library PATH] [--model-description PATH]
+                     [--output PATH] [--validation PATH] [--figure PATH]...
 
   --library PATH            shared library built by cargo
                             (default: target/release/libaxle_box_bearing.so)
+  --windows-library PATH    win64 DLL, shipped as binaries/win64/<id>.dll (default: none)
   --model-description PATH  FMI 2.0 model description
                             (default: modelDescription/modelDescription.xml)
   --output PATH             FMU to write (default: target/fmu/AxleBoxBearing.fmu)
@@ -45,6 +46,8 @@ const DOCS: &str = "docs";
 
 struct Options {
     library: PathBuf,
+    /// The win64 DLL, if any.
+    windows_library: Option<PathBuf>,
     model_description: PathBuf,
     output: PathBuf,
     /// `None`: `<docs>/validation.md` if it exists.
@@ -58,6 +61,7 @@ impl Options {
     fn new() -> Self {
         Self {
             library: "target/release/libaxle_box_bearing.so".into(),
+            windows_library: None,
             model_description: "modelDescription/modelDescription.xml".into(),
             output: "target/fmu/AxleBoxBearing.fmu".into(),
             validation: None,
@@ -78,7 +82,12 @@ fn parse_arguments(
         }
         if !matches!(
             argument.as_str(),
-            "--library" | "--model-description" | "--output" | "--validation" | "--figure"
+            "--library"
+                | "--windows-library"
+                | "--model-description"
+                | "--output"
+                | "--validation"
+                | "--figure"
         ) {
             return Err(PackagingError::Usage(format!(
                 "unknown argument {argument:?}\n{USAGE}"
@@ -90,6 +99,7 @@ fn parse_arguments(
             .into();
         match argument.as_str() {
             "--library" => options.library = value,
+            "--windows-library" => options.windows_library = Some(value),
             "--model-description" => options.model_description = value,
             "--output" => options.output = value,
             "--validation" => options.validation = Some(value),
@@ -136,6 +146,10 @@ pub(crate) fn read_input(path: &Path, role: &'static str) -> Result<Vec<u8>, Pac
 fn run(options: &Options) -> Result<(), PackagingError> {
     let description_bytes = read_input(&options.model_description, "model description")?;
     let library = read_input(&options.library, "library")?;
+    let windows_library = match &options.windows_library {
+        Some(path) => Some(read_input(path, "Windows library")?),
+        None => None,
+    };
     let description_error = |message: String| PackagingError::ModelDescription {
         path: options.model_description.clone(),
         message,
@@ -156,6 +170,7 @@ fn run(options: &Options) -> Result<(), PackagingError> {
         model_identifier: &model.model_identifier,
         model_description: &description_bytes,
         library: &library,
+        windows_library: windows_library.as_deref(),
         documentation: &documentation,
         figures: &figures,
     })
@@ -192,7 +207,14 @@ fn run(options: &Options) -> Result<(), PackagingError> {
         "wrote {} ({} bytes): modelDescription.xml, {}, documentation/index.html ({} variables{})",
         options.output.display(),
         bytes.len(),
-        archive::library_entry(&model.model_identifier),
+        match windows_library {
+            Some(_) => format!(
+                "{}, {}",
+                archive::library_entry(&model.model_identifier),
+                archive::windows_library_entry(&model.model_identifier)
+            ),
+            None => archive::library_entry(&model.model_identifier),
+        },
         model.variables.len(),
         extras
     ));

@@ -937,3 +937,44 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, F::GetStringStatus, body) }
 }
+
+/// Each export has exactly the function type that include/fmi2_interface.h declares for it
+/// (generated into `types`): a signature that drifts from the header does not compile.
+mod signatures {
+    use super::*;
+    use crate::fmi2::types as t;
+    const _: t::fmi2GetTypesPlatformTYPE = fmi2GetTypesPlatform;
+    const _: t::fmi2GetVersionTYPE = fmi2GetVersion;
+    const _: t::fmi2SetDebugLoggingTYPE = fmi2SetDebugLogging;
+    const _: t::fmi2InstantiateTYPE = fmi2Instantiate;
+    const _: t::fmi2FreeInstanceTYPE = fmi2FreeInstance;
+    const _: t::fmi2SetupExperimentTYPE = fmi2SetupExperiment;
+    const _: t::fmi2EnterInitializationModeTYPE = fmi2EnterInitializationMode;
+    const _: t::fmi2ExitInitializationModeTYPE = fmi2ExitInitializationMode;
+    const _: t::fmi2TerminateTYPE = fmi2Terminate;
+    const _: t::fmi2ResetTYPE = fmi2Reset;
+    const _: t::fmi2GetRealTYPE = fmi2GetReal;
+    const _: t::fmi2GetIntegerTYPE = fmi2GetInteger;
+    const _: t::fmi2GetBooleanTYPE = fmi2GetBoolean;
+    const _: t::fmi2GetStringTYPE = fmi2GetString;
+    const _: t::fmi2SetRealTYPE = fmi2SetReal;
+    const _: t::fmi2SetIntegerTYPE = fmi2SetInteger;
+    const _: t::fmi2SetBooleanTYPE = fmi2SetBoolean;
+    const _: t::fmi2SetStringTYPE = fmi2SetString;
+    const _: t::fmi2GetFMUstateTYPE = fmi2GetFMUstate;
+    const _: t::fmi2SetFMUstateTYPE = fmi2SetFMUstate;
+    const _: t::fmi2FreeFMUstateTYPE = fmi2FreeFMUstate;
+    const _: t::fmi2SerializedFMUstateSizeTYPE = fmi2SerializedFMUstateSize;
+    const _: t::fmi2SerializeFMUstateTYPE = fmi2SerializeFMUstate;
+    const _: t::fmi2DeSerializeFMUstateTYPE = fmi2DeSerializeFMUstate;
+    const _: t::fmi2GetDirectionalDerivativeTYPE = fmi2GetDirectionalDerivative;
+    const _: t::fmi2SetRealInputDerivativesTYPE = fmi2SetRealInputDerivatives;
+    const _: t::fmi2GetRealOutputDerivativesTYPE = fmi2GetRealOutputDerivatives;
+    const _: t::fmi2DoStepTYPE = fmi2DoStep;
+    const _: t::fmi2CancelStepTYPE = fmi2CancelStep;
+    const _: t::fmi2GetStatusTYPE = fmi2GetStatus;
+    const _: t::fmi2GetRealStatusTYPE = fmi2GetRealStatus;
+    const _: t::fmi2GetIntegerStatusTYPE = fmi2GetIntegerStatus;
+    const _: t::fmi2GetBooleanStatusTYPE = fmi2GetBooleanStatus;
+    const _: t::fmi2GetStringStatusTYPE = fmi2GetStringStatus;
+}

@@ -315,11 +315,13 @@ mod tests {
         (0..=count).map(move |i| lo + (hi - lo) * i as f64 / count as f64)
     }
 
-    /// The π/2 parts are π/2 to 159 bits: their sum agrees with the 50-digit value.
+    /// The π/2 parts: each the double nearest to what the parts before it leave of π/2
+    /// (checked with 60-digit decimal arithmetic: π/2 − HI − MID − LO ≈ 1.0e-49), each below
+    /// an ulp of the one before, so the three carry 159 bits.
     #[test]
     fn pi_parts_are_pi() {
         // π/2 = 1.5707963267948966192313216916397514420985846996876 (50 digits).
-        assert_eq!(PI_2_HI, 1.5707963267948966);
+        assert_eq!(PI_2_HI.to_bits(), 0x3ff9_21fb_5444_2d18);
         assert_eq!(PI_2_MID, 6.123233995736766e-17);
         assert_eq!(PI_2_LO, -1.4973849048591698e-33);
         assert!(PI_2_MID.abs() < f64::EPSILON * PI_2_HI);

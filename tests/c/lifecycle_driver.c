@@ -10,24 +10,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef void *fmi2Component;
-typedef void *fmi2FMUstate;
-typedef unsigned int fmi2ValueReference;
-typedef int fmi2Status;
-typedef void (*Logger)(void *, const char *, fmi2Status, const char *, const char *, ...);
-typedef struct {
-    Logger logger;
-    void *(*allocate)(size_t, size_t);
-    void (*free)(void *);
-    void (*step_finished)(void *, fmi2Status);
-    void *environment;
-} Callbacks;
+#include "../../include/fmi2_interface.h"
 
 static int environment_token;
 static int log_lines, failures;
 
-static void logger(void *env, const char *name, fmi2Status status, const char *category,
-                   const char *format, ...) {
+static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
+                   fmi2String category, fmi2String format, ...) {
     char message[4096];
     va_list args;
     va_start(args, format);
@@ -42,7 +31,8 @@ static void logger(void *env, const char *name, fmi2Status status, const char *c
     log_lines++;
 }
 
-#define LOAD(name, ...) __typeof__(__VA_ARGS__) name = (__typeof__(__VA_ARGS__))dlsym(library, #name); \
+/* Each export with its type from the header, e.g. fmi2DoStepTYPE *fmi2DoStep. */
+#define LOAD(name) name##TYPE *name = (name##TYPE *)dlsym(library, #name); \
     if (!name) { fprintf(stderr, "missing %s\n", #name); return 2; }
 #define EXPECT(call, expected) do { fmi2Status s_ = (call); if (s_ != (expected)) { \
     fprintf(stderr, "%s:%d: %s returned %d, expected %d\n", __FILE__, __LINE__, #call, s_, \
@@ -52,27 +42,27 @@ int main(int argc, char **argv) {
     if (argc != 3) return 2;
     void *library = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
     if (!library) { fprintf(stderr, "%s\n", dlerror()); return 2; }
-    LOAD(fmi2Instantiate, fmi2Component (*)(const char *, int, const char *, const char *, const Callbacks *, int, int))
-    LOAD(fmi2FreeInstance, void (*)(fmi2Component))
-    LOAD(fmi2SetupExperiment, fmi2Status (*)(fmi2Component, int, double, double, int, double))
-    LOAD(fmi2EnterInitializationMode, fmi2Status (*)(fmi2Component))
-    LOAD(fmi2ExitInitializationMode, fmi2Status (*)(fmi2Component))
-    LOAD(fmi2Terminate, fmi2Status (*)(fmi2Component))
-    LOAD(fmi2Reset, fmi2Status (*)(fmi2Component))
-    LOAD(fmi2GetReal, fmi2Status (*)(fmi2Component, const fmi2ValueReference *, size_t, double *))
-    LOAD(fmi2SetReal, fmi2Status (*)(fmi2Component, const fmi2ValueReference *, size_t, const double *))
-    LOAD(fmi2GetInteger, fmi2Status (*)(fmi2Component, const fmi2ValueReference *, size_t, int *))
-    LOAD(fmi2DoStep, fmi2Status (*)(fmi2Component, double, double, int))
-    LOAD(fmi2GetFMUstate, fmi2Status (*)(fmi2Component, fmi2FMUstate *))
-    LOAD(fmi2SetFMUstate, fmi2Status (*)(fmi2Component, fmi2FMUstate))
-    LOAD(fmi2FreeFMUstate, fmi2Status (*)(fmi2Component, fmi2FMUstate *))
-    LOAD(fmi2SerializedFMUstateSize, fmi2Status (*)(fmi2Component, fmi2FMUstate, size_t *))
-    LOAD(fmi2SerializeFMUstate, fmi2Status (*)(fmi2Component, fmi2FMUstate, char *, size_t))
-    LOAD(fmi2DeSerializeFMUstate, fmi2Status (*)(fmi2Component, const char *, size_t, fmi2FMUstate *))
-    LOAD(fmi2SetDebugLogging, fmi2Status (*)(fmi2Component, int, size_t, const char *const *))
+    LOAD(fmi2Instantiate)
+    LOAD(fmi2FreeInstance)
+    LOAD(fmi2SetupExperiment)
+    LOAD(fmi2EnterInitializationMode)
+    LOAD(fmi2ExitInitializationMode)
+    LOAD(fmi2Terminate)
+    LOAD(fmi2Reset)
+    LOAD(fmi2GetReal)
+    LOAD(fmi2SetReal)
+    LOAD(fmi2GetInteger)
+    LOAD(fmi2DoStep)
+    LOAD(fmi2GetFMUstate)
+    LOAD(fmi2SetFMUstate)
+    LOAD(fmi2FreeFMUstate)
+    LOAD(fmi2SerializedFMUstateSize)
+    LOAD(fmi2SerializeFMUstate)
+    LOAD(fmi2DeSerializeFMUstate)
+    LOAD(fmi2SetDebugLogging)
 
-    Callbacks callbacks = {logger, calloc, free, NULL, &environment_token};
-    Callbacks no_logger = {NULL, calloc, free, NULL, &environment_token};
+    fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, &environment_token};
+    fmi2CallbackFunctions no_logger = {NULL, calloc, free, NULL, &environment_token};
     if (fmi2Instantiate("x", 1, argv[2], "file:///tmp", &no_logger, 0, 1) != NULL) failures++;
 
     char name[10016];

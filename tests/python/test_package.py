@@ -83,17 +83,28 @@ def test_fmpy_validation_reports_no_problem(fmu_path):
     assert problems == [], "\n".join(problems)
 
 
-def test_archive_holds_the_three_entries_and_exactly_the_docs_figures(fmu_path, model_description):
+def test_archive_holds_its_entries_and_exactly_the_docs_figures(fmu_path, model_description):
+    """The model description, the linux64 library, the win64 DLL when the cross tools built one
+    (`make test` always installs them; tests/platforms.sh then requires the DLL), the
+    documentation page and the figures."""
     identifier = model_description.coSimulation.modelIdentifier
     with zipfile.ZipFile(fmu_path) as archive:
         names = archive.namelist()
         assert archive.testzip() is None
+        dll_entry = f"binaries/win64/{identifier}.dll"
+        if dll_entry in names:
+            dll = archive.read(dll_entry)
+            # A PE file for x86-64: "MZ", then at the PE header offset "PE\0\0" and machine 0x8664.
+            assert dll[:2] == b"MZ"
+            pe = int.from_bytes(dll[0x3C:0x40], "little")
+            assert dll[pe:pe + 4] == b"PE\0\0"
+            assert int.from_bytes(dll[pe + 4:pe + 6], "little") == 0x8664
     figures = [f"documentation/{path.name}" for path in sorted((ROOT / "docs").glob("*.png"))]
     assert figures, "docs/*.png of the repository: expected at least docs/paper_outer.png"
-    assert sorted(names) == sorted(
-        ["modelDescription.xml", f"binaries/linux64/{identifier}.so", "documentation/index.html"]
-        + figures
-    )
+    expected = ["modelDescription.xml", f"binaries/linux64/{identifier}.so", "documentation/index.html"]
+    if dll_entry in names:
+        expected.append(dll_entry)
+    assert sorted(names) == sorted(expected + figures)
 
 
 class ImageSources(HTMLParser):
