@@ -27,6 +27,25 @@ with zipfile.ZipFile(fmu) as archive:
         open(f"{work}/{target}", "wb").write(archive.read(entry))
 PY
 
+echo "== the DLL's exports and imports"
+# Exactly the 34 functions of the header, and only Windows system DLLs imported.
+expected=$(grep -o 'fmi2[A-Za-z]*TYPE(' "$here/../include/fmi2_interface.h" | sed 's/TYPE($//' | sort)
+exported=$(x86_64-w64-mingw32-objdump -p "$work/AxleBoxBearing.dll" \
+    | sed -n '/\[Ordinal\/Name Pointer\] Table/,/^$/p' | grep -o 'fmi2[A-Za-z]*' | sort)
+if [[ "$exported" != "$expected" ]]; then
+    echo "the DLL exports differ from include/fmi2_interface.h:" >&2
+    diff <(echo "$expected") <(echo "$exported") >&2 || true
+    exit 1
+fi
+echo "exports: $(echo "$exported" | wc -l) fmi2 functions, as declared"
+imports=$(x86_64-w64-mingw32-objdump -p "$work/AxleBoxBearing.dll" | awk '/DLL Name:/ {print $3}' | sort)
+system='^(KERNEL32|msvcrt|ntdll|USERENV|WS2_32|bcryptprimitives|api-ms-win-core-[a-z0-9-]+)\.dll$'
+if grep -Evi "$system" <<< "$imports"; then
+    echo "the DLL imports a non-system DLL (above)" >&2
+    exit 1
+fi
+echo "imports: $(echo $imports)"
+
 flags=(-std=c99 -Wall -Wextra -Werror -O1)
 gcc "${flags[@]}" -g -o "$work/platform_driver" "$here/c/platform_driver.c" -ldl -lm
 x86_64-w64-mingw32-gcc "${flags[@]}" -o "$work/platform_driver.exe" "$here/c/platform_driver.c"
