@@ -66,7 +66,11 @@ def test_sampling_the_sensor_at_20_kHz_keeps_the_band_power(runs, case):
     """The 2-8 kHz band power of the sensor signal sampled at 20 kHz against the truth (the raw
     acceleration's at 1 MHz): within 10 % for the lubricated model the dataset builder uses; for
     the paper's damping, whose contact modes put ~100x more power above 10 kHz than inside the
-    band, within 20 % (measured +8.6 %), where point samples of the raw signal hold ~47x."""
+    band, within 35 %, where point samples of the raw signal hold 36-61x. That run is chaotic
+    and its band power varies between realisations: over six (contactDamping 5 (1 + k 1e-9),
+    k = 0..5) the sensor's error was +13 % to +26 % and the raw samples' 36x to 61x; what a
+    4th-order filter at 0.4 fs lets through of so much power above the band is a property of
+    the chain, not of the FMU."""
     result = runs[case]
     keep = result["time"] >= START - 1e-9
     step = int(round(1 / (FS * SUBSTEP)))
@@ -76,7 +80,7 @@ def test_sampling_the_sensor_at_20_kHz_keeps_the_band_power(runs, case):
     aliased = _band_power(raw[::step], FS, 2e3, 8e3)
     print(f"{case}: 2-8 kHz band power truth {truth:.4g}, sensor at 20 kHz {sensor:.4g} "
           f"({sensor / truth - 1:+.1%}), raw point samples at 20 kHz {aliased:.4g} ({aliased / truth:.1f}x)")
-    assert abs(sensor / truth - 1) < (0.10 if case == "lubricated" else 0.20)
+    assert abs(sensor / truth - 1) < (0.10 if case == "lubricated" else 0.35)
     if case == "paper":
         assert aliased > 5 * truth  # the aliasing the sensor removes
 
