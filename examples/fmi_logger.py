@@ -59,3 +59,11 @@ def shim_logger(handler, environment: int | None = None) -> tuple[int, int]:
 def release(environment: int) -> None:
     """Forget the handler of ``environment`` (after fmi2FreeInstance of its instance)."""
     _HANDLERS.pop(environment, None)
+
+
+if __name__ == "__main__":
+    import sys as _sys
+
+    print("examples/fmi_logger.py is a module used by the other examples and the tests; it has nothing "
+          "to run. Its documentation: python -c 'import fmi_logger; help(fmi_logger)' (from examples/).")
+    _sys.exit(0)
