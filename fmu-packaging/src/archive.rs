@@ -111,13 +111,25 @@ mod tests {
         })
     }
 
-    #[test]
-    fn archive_holds_exactly_the_three_entries_with_their_bytes() {
-        let mut archive = zip::ZipArchive::new(Cursor::new(sample_archive())).unwrap();
-        let names: Vec<String> = archive
+    /// The entry names of an archive, in order, and the bytes of `entry`.
+    fn names_and_entry(bytes: Vec<u8>, entry: &str) -> (Vec<String>, Vec<u8>) {
+        let mut archive = zip::ZipArchive::new(Cursor::new(bytes)).unwrap();
+        let names = archive
             .file_names()
             .map(|name| name.unwrap().into_owned())
             .collect();
+        let mut data = Vec::new();
+        archive
+            .by_name(entry)
+            .unwrap()
+            .read_to_end(&mut data)
+            .unwrap();
+        (names, data)
+    }
+
+    #[test]
+    fn archive_holds_exactly_the_three_entries_with_their_bytes() {
+        let (names, library) = names_and_entry(sample_archive(), "binaries/linux64/Sample_1.so");
         assert_eq!(
             names,
             [
@@ -126,12 +138,6 @@ mod tests {
                 "documentation/index.html"
             ]
         );
-        let mut library = Vec::new();
-        archive
-            .by_name("binaries/linux64/Sample_1.so")
-            .unwrap()
-            .read_to_end(&mut library)
-            .unwrap();
         assert_eq!(library, b"\x7fELF not really");
     }
 
@@ -146,11 +152,7 @@ mod tests {
             figures: &[],
         })
         .unwrap();
-        let mut archive = zip::ZipArchive::new(Cursor::new(bytes)).unwrap();
-        let names: Vec<String> = archive
-            .file_names()
-            .map(|name| name.unwrap().into_owned())
-            .collect();
+        let (names, dll) = names_and_entry(bytes, "binaries/win64/Sample_1.dll");
         assert_eq!(
             names,
             [
@@ -160,12 +162,6 @@ mod tests {
                 "documentation/index.html"
             ]
         );
-        let mut dll = Vec::new();
-        archive
-            .by_name("binaries/win64/Sample_1.dll")
-            .unwrap()
-            .read_to_end(&mut dll)
-            .unwrap();
         assert_eq!(dll, b"MZ not really");
     }
 

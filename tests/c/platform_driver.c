@@ -175,6 +175,15 @@ static fmi2Component instantiate(void) {
     return c;
 }
 
+/* An instance with the default parameters, set up at t = 0 and initialized. */
+static fmi2Component initialized(void) {
+    fmi2Component c = instantiate();
+    EXPECT(fmi.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+    EXPECT(fmi.EnterInitializationMode(c), fmi2OK);
+    EXPECT(fmi.ExitInitializationMode(c), fmi2OK);
+    return c;
+}
+
 static void set_real(fmi2Component c, const char *name, double value) {
     fmi2ValueReference r = vr(name);
     EXPECT(fmi.SetReal(c, &r, 1, &value), fmi2OK);
@@ -254,10 +263,7 @@ static int resume(const char *state_path, const char *prefix) {
         fprintf(stderr, "cannot read %s\n", state_path);
         return 2;
     }
-    fmi2Component c = instantiate();
-    EXPECT(fmi.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
-    EXPECT(fmi.EnterInitializationMode(c), fmi2OK);
-    EXPECT(fmi.ExitInitializationMode(c), fmi2OK);
+    fmi2Component c = initialized();
     fmi2FMUstate state = NULL;
     EXPECT(fmi.DeSerializeFMUstate(c, blob, size, &state), fmi2OK);
     EXPECT(fmi.SetFMUstate(c, state), fmi2OK);
@@ -299,10 +305,7 @@ static int refusals(void) {
     }
     fmi.FreeInstance(c);
 
-    c = instantiate();
-    EXPECT(fmi.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
-    EXPECT(fmi.EnterInitializationMode(c), fmi2OK);
-    EXPECT(fmi.ExitInitializationMode(c), fmi2OK);
+    c = initialized();
     /* A NaN input: Discard, the old value kept, the instance goes on. */
     fmi2ValueReference speed = vr("shaftSpeed");
     double nan_value = NAN, value = 0.0, before = 0.0;
@@ -318,27 +321,18 @@ static int refusals(void) {
     EXPECT(fmi.GetReal(c, NULL, 1, &value), fmi2Error);
     fmi.FreeInstance(c);
 
-    c = instantiate();
-    EXPECT(fmi.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
-    EXPECT(fmi.EnterInitializationMode(c), fmi2OK);
-    EXPECT(fmi.ExitInitializationMode(c), fmi2OK);
+    c = initialized();
     EXPECT(fmi.GetReal(c, &speed, 1, NULL), fmi2Error);
     fmi.FreeInstance(c);
 
     /* A wrong communication point: Error. */
-    c = instantiate();
-    EXPECT(fmi.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
-    EXPECT(fmi.EnterInitializationMode(c), fmi2OK);
-    EXPECT(fmi.ExitInitializationMode(c), fmi2OK);
+    c = initialized();
     EXPECT(fmi.DoStep(c, 0.0, STEP, fmi2True), fmi2OK);
     EXPECT(fmi.DoStep(c, 5 * STEP, STEP, fmi2True), fmi2Error);
     fmi.FreeInstance(c);
 
     /* A corrupt FMU state blob: Error at deserialization, the instance's own state kept. */
-    c = instantiate();
-    EXPECT(fmi.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
-    EXPECT(fmi.EnterInitializationMode(c), fmi2OK);
-    EXPECT(fmi.ExitInitializationMode(c), fmi2OK);
+    c = initialized();
     EXPECT(fmi.DoStep(c, 0.0, STEP, fmi2True), fmi2OK);
     fmi2FMUstate state = NULL, refused = NULL;
     size_t size = 0;
