@@ -2,14 +2,15 @@
  * fmi2TypesPlatform.h and the function types of its fmi2FunctionTypes.h (FMI 2.0.4, §2.1), in
  * this project's own declaration, once.
  *
- * - build.rs reads the `typedef` lines below and generates the Rust aliases and the 34
- *   function-pointer types (src/fmi2/types.rs includes them); every export in
+ * - build.rs reads the `typedef` lines below and generates the Rust aliases, the values of the
+ *   three enumerations and the 34 function-pointer types (src/fmi2/types.rs includes them and
+ *   checks its fmi2Status and callback structure against them); every export in
  *   src/fmi2/exports_unsafe.rs is checked against its type at compile time
  *   (`const _: fmi2DoStepTYPE = fmi2DoStep;`).
  * - The C drivers in tests/c (Linux gcc, Windows mingw) include this file.
  *
- * Format rules that build.rs relies on: one declaration per line; pointers written
- * `type*` next to the type; no parameter names. */
+ * Format rules that build.rs relies on: one declaration per line (an enumeration too, with
+ * implicit values from 0); pointers written `type*` next to the type; no parameter names. */
 #ifndef AXLEBOXBEARING_FMI2_INTERFACE_H
 #define AXLEBOXBEARING_FMI2_INTERFACE_H
 
@@ -33,12 +34,7 @@ typedef char fmi2Byte;
 /* fmi2FunctionTypes.h: enumerations. */
 typedef enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending } fmi2Status;
 typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;
-typedef enum {
-    fmi2DoStepStatus,
-    fmi2PendingStatus,
-    fmi2LastSuccessfulTime,
-    fmi2Terminated
-} fmi2StatusKind;
+typedef enum { fmi2DoStepStatus, fmi2PendingStatus, fmi2LastSuccessfulTime, fmi2Terminated } fmi2StatusKind;
 
 /* Callbacks. The logger is C-variadic: call it with a fixed "%s" format. */
 typedef void (*fmi2CallbackLogger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String,

@@ -1,6 +1,8 @@
 //! The C types of `fmi2TypesPlatform.h` and `fmi2FunctionTypes.h`, as Rust declares them: the
-//! aliases and function types generated from include/fmi2_interface.h, and by hand the two
-//! enumerations and the callback structure (their layout is the header's).
+//! aliases, enumeration values and function types generated from include/fmi2_interface.h,
+//! and by hand the `fmi2Status` enumeration and the callback structure, both checked against
+//! the header at compile time (values; member count, size and offsets) and by a unit test
+//! (member names).
 //! Declaring function-pointer types is safe; calling them is not (see `callbacks_unsafe.rs`).
 
 use std::ffi::{c_int, c_void};
@@ -9,7 +11,7 @@ use std::ffi::{c_int, c_void};
 // the one C declaration of the interface, include/fmi2_interface.h (which the C drivers include).
 // exports_unsafe.rs checks each export against its type at compile time. (`Fmi2Boolean` is C
 // `int`: 0 is false, anything else true.)
-#[allow(non_camel_case_types)]
+#[allow(non_camel_case_types, non_upper_case_globals)]
 mod generated {
     use super::{Fmi2CallbackFunctions, Fmi2Status, Fmi2StatusKind, Fmi2Type};
     use std::ffi::{c_char, c_int, c_uint, c_void};
@@ -36,15 +38,27 @@ pub enum Fmi2Status {
     Pending = 5,
 }
 
-/// `fmi2Type` values (received as `int`: an enum parameter with a foreign value would be UB).
-pub const FMI2_MODEL_EXCHANGE: c_int = 0;
-pub const FMI2_CO_SIMULATION: c_int = 1;
+// The Rust enumeration has the header's values, item for item.
+const _: () = {
+    use generated as g;
+    assert!(Fmi2Status::Ok as c_int == g::fmi2OK);
+    assert!(Fmi2Status::Warning as c_int == g::fmi2Warning);
+    assert!(Fmi2Status::Discard as c_int == g::fmi2Discard);
+    assert!(Fmi2Status::Error as c_int == g::fmi2Error);
+    assert!(Fmi2Status::Fatal as c_int == g::fmi2Fatal);
+    assert!(Fmi2Status::Pending as c_int == g::fmi2Pending);
+};
 
-/// `fmi2StatusKind` values (received as `int`).
-pub const FMI2_DO_STEP_STATUS: c_int = 0;
-pub const FMI2_PENDING_STATUS: c_int = 1;
-pub const FMI2_LAST_SUCCESSFUL_TIME: c_int = 2;
-pub const FMI2_TERMINATED: c_int = 3;
+/// `fmi2Type` values (received as `int`: an enum parameter with a foreign value would be UB),
+/// from the header.
+pub const FMI2_MODEL_EXCHANGE: c_int = generated::fmi2ModelExchange;
+pub const FMI2_CO_SIMULATION: c_int = generated::fmi2CoSimulation;
+
+/// `fmi2StatusKind` values (received as `int`), from the header.
+pub const FMI2_DO_STEP_STATUS: c_int = generated::fmi2DoStepStatus;
+pub const FMI2_PENDING_STATUS: c_int = generated::fmi2PendingStatus;
+pub const FMI2_LAST_SUCCESSFUL_TIME: c_int = generated::fmi2LastSuccessfulTime;
+pub const FMI2_TERMINATED: c_int = generated::fmi2Terminated;
 
 /// `fmi2CallbackLogger`: `void (*)(env, instanceName, status, category, message, ...)`.
 ///
@@ -74,4 +88,51 @@ pub struct Fmi2CallbackFunctions {
     pub free_memory: Option<Fmi2CallbackFreeMemory>,
     pub step_finished: Option<Fmi2StepFinished>,
     pub component_environment: Fmi2ComponentEnvironment,
+}
+
+// The header's layout: five pointer-sized members in this order (a unit test compares the
+// names with `CALLBACK_FUNCTIONS_MEMBERS`, read from the header).
+const _: () = {
+    use std::mem::{offset_of, size_of};
+    let pointer = size_of::<*const c_void>();
+    assert!(generated::CALLBACK_FUNCTIONS_MEMBERS.len() == 5);
+    assert!(size_of::<Fmi2CallbackFunctions>() == 5 * pointer);
+    assert!(offset_of!(Fmi2CallbackFunctions, logger) == 0);
+    assert!(offset_of!(Fmi2CallbackFunctions, allocate_memory) == pointer);
+    assert!(offset_of!(Fmi2CallbackFunctions, free_memory) == 2 * pointer);
+    assert!(offset_of!(Fmi2CallbackFunctions, step_finished) == 3 * pointer);
+    assert!(offset_of!(Fmi2CallbackFunctions, component_environment) == 4 * pointer);
+};
+
+#[cfg(test)]
+mod tests {
+    /// The Rust members, in order, are the header's, named in snake case.
+    #[test]
+    fn callback_structure_members_are_the_headers() {
+        let snake = |name: &str| {
+            name.chars()
+                .flat_map(|c| {
+                    if c.is_ascii_uppercase() {
+                        vec!['_', c.to_ascii_lowercase()]
+                    } else {
+                        vec![c]
+                    }
+                })
+                .collect::<String>()
+        };
+        let header: Vec<String> = super::generated::CALLBACK_FUNCTIONS_MEMBERS
+            .iter()
+            .map(|m| snake(m))
+            .collect();
+        assert_eq!(
+            header,
+            [
+                "logger",
+                "allocate_memory",
+                "free_memory",
+                "step_finished",
+                "component_environment"
+            ]
+        );
+    }
 }
