@@ -221,11 +221,8 @@ fn as_count(name: &'static str, value: Value) -> Result<usize, WriteError> {
     if n == PANIC_TEST_ROLLER_COUNT {
         panic!("panic-test: {name} = {n} provokes a panic inside an FMI call");
     }
-    usize::try_from(n).map_err(|_| {
-        WriteError::Refused(format!(
-            "invalid parameter {name} = {n}: must not be negative"
-        ))
-    })
+    usize::try_from(n)
+        .map_err(|_| WriteError::Refused(invalid_parameter(name, n, "must not be negative")))
 }
 
 fn as_integer(value: Value) -> Result<i32, WriteError> {
@@ -255,9 +252,10 @@ fn as_enumeration<T>(
 ) -> Result<T, WriteError> {
     let n = as_integer(value)?;
     from_index(i64::from(n)).ok_or_else(|| {
-        WriteError::Refused(format!(
-            "invalid parameter {name} = {n}: must be one of {}",
-            items(type_name)
+        WriteError::Refused(invalid_parameter(
+            name,
+            n,
+            &format!("must be one of {}", items(type_name)),
         ))
     })
 }
@@ -272,9 +270,7 @@ fn as_input(name: &'static str, value: Value) -> Result<f64, WriteError> {
         .ok_or_else(|| WriteError::Refused(format!("{name} has no declared min and max")))?;
     match range_rule(x, (limit.min, limit.max), limit.unit) {
         None => Ok(x),
-        Some(rule) => Err(WriteError::RefusedInput(format!(
-            "invalid input {name} = {x}: {rule}"
-        ))),
+        Some(rule) => Err(WriteError::RefusedInput(invalid_input(name, x, &rule))),
     }
 }
 
@@ -352,16 +348,22 @@ pub fn describe(error: &ModelError) -> String {
             parameter,
             value,
             rule,
-        } => {
-            let name = info_of(parameter_variable(*parameter)).name;
-            format!("invalid parameter {name} = {value}: {rule}")
-        }
+        } => invalid_parameter(info_of(parameter_variable(*parameter)).name, value, rule),
         ModelError::InvalidInput { input, value, rule } => {
-            let name = info_of(input_variable(*input)).name;
-            format!("invalid input {name} = {value}: {rule}")
+            invalid_input(info_of(input_variable(*input)).name, value, rule)
         }
         other => other.to_string(),
     }
+}
+
+/// The one wording of a refused parameter value, whether the FMI layer or the model refused it.
+fn invalid_parameter(name: &str, value: impl std::fmt::Display, rule: &str) -> String {
+    format!("invalid parameter {name} = {value}: {rule}")
+}
+
+/// The one wording of a refused input value.
+fn invalid_input(name: &str, value: impl std::fmt::Display, rule: &str) -> String {
+    format!("invalid input {name} = {value}: {rule}")
 }
 
 /// Writes one variable into the instance's parameters or inputs. Parameters are checked as a

@@ -32,10 +32,6 @@ PERTURBATION = {
 }
 
 
-def _index_names(model_description):
-    return {i + 1: v.name for i, v in enumerate(model_description.modelVariables)}
-
-
 def _declared(model_description):
     """{output name: set of input names it depends on}."""
     return {
