@@ -130,7 +130,7 @@ profile: shim
 	cargo bench --bench bench --no-run
 	mkdir -p results
 	valgrind --tool=callgrind --callgrind-out-file=results/callgrind.out \
-		--collect-atstart=no '--toggle-collect=*Model*advance_with*' \
+		--collect-atstart=no '--toggle-collect=*dispatch_unsafe::advance' \
 		$(BENCH_EXE) --profile-only 2>&1 | tee results/callgrind.log
 	callgrind_annotate results/callgrind.out | sed -n 1,40p
 	@awk '/RHS evaluations/ { for (i = 1; i < NF; i++) if ($$(i+1) == "RHS") rhs = $$i } \

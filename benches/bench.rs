@@ -6,6 +6,7 @@
 //! |---|---|
 //! | (none) | machine, real-time factors, ns per RK4 step vs roller count, C-ABI overhead, heap |
 //! | `--accuracy` | accuracy–cost study against a 0.25 µs reference and the stability limit |
+//! | `--rtf-only` | the machine and the real-time factors per path, nothing else |
 //! | `--profile-only` | 0.02 s of the healthy Table 1 case, nothing else (for callgrind) |
 //! | `--abi-instructions S` | C-ABI vs direct doStep loops alone, for callgrind instruction counts |
 //! | `--memory-child` | (internal) RSS of one C-ABI instance in a fresh process |
@@ -21,10 +22,13 @@ use std::time::Instant;
 #[path = "../tests/common/shim.rs"]
 mod shim;
 
+use axle_box_bearing::fmi2::dispatch_unsafe::{Isa, advance};
 use axle_box_bearing::fmi2::exports_unsafe::*;
 use axle_box_bearing::fmi2::types::*;
 use axle_box_bearing::interface::{GUID, VARIABLES};
-use axle_box_bearing::model::{Inputs, Model, ModelError, Parameters, TrackSource};
+use axle_box_bearing::model::{
+    InputDerivatives, Inputs, Model, ModelError, Parameters, TrackSource,
+};
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 
@@ -263,13 +267,20 @@ fn model(parameters: Parameters) -> Model {
     Model::new(parameters, Inputs::default()).expect("bench case initializes")
 }
 
-/// (wall, thread CPU) seconds to advance `model` by `duration` in communication steps of `step`.
+/// (wall, thread CPU) seconds to advance `model` by `duration` in communication steps of `step`
+/// on the process's instruction-set path (the FMU's choice).
 fn time_advance(model: &mut Model, duration: f64, step: f64) -> (f64, f64) {
+    time_advance_on(Isa::of_process().0, model, duration, step)
+}
+
+/// [`time_advance`] on the path `isa`.
+fn time_advance_on(isa: Isa, model: &mut Model, duration: f64, step: f64) -> (f64, f64) {
     let steps = (duration / step).round() as usize;
+    let none = InputDerivatives::default();
     let cpu = thread_cpu();
     let start = Instant::now();
     for _ in 0..steps {
-        model.advance(step).expect("no divergence");
+        advance(isa, model, step, &none).expect("no divergence");
     }
     (start.elapsed().as_secs_f64(), thread_cpu() - cpu)
 }
@@ -280,9 +291,19 @@ fn time_advance(model: &mut Model, duration: f64, step: f64) -> (f64, f64) {
 fn real_time_factors() {
     const SIMULATED: f64 = 0.2;
     const REPETITIONS: usize = 5;
+    let (chosen, warning) = Isa::of_process();
+    let paths: Vec<Isa> = Isa::ALL.into_iter().filter(|isa| isa.supported()).collect();
     println!(
-        "== real-time factor at h = 1 µs (wall s per simulated s; {SIMULATED} s simulated per \
-         repetition in 1 ms communication steps, {REPETITIONS} repetitions, median [min..max])"
+        "== real-time factor at h = 1 µs per instruction-set path (wall s per simulated s; \
+         {SIMULATED} s simulated per repetition in 1 ms communication steps, {REPETITIONS} \
+         repetitions, median [min..max]); paths on this machine: {}; chosen: {}{}",
+        paths
+            .iter()
+            .map(|p| p.name())
+            .collect::<Vec<_>>()
+            .join(", "),
+        chosen.name(),
+        warning.map(|w| format!(" ({w})")).unwrap_or_default()
     );
     let cases: [Case; 3] = [
         ("healthy Table 1", healthy),
@@ -292,29 +313,71 @@ fn real_time_factors() {
             all_defects_track,
         ),
     ];
-    let mut samples = vec![Vec::new(); cases.len()];
-    let mut cpu_samples = vec![Vec::new(); cases.len()];
-    // Interleaved: each repetition runs every case once, so drift of the shared machine hits
-    // all cases alike.
+    let mut samples = vec![vec![Vec::new(); cases.len()]; paths.len()];
+    let mut cpu_samples = vec![vec![Vec::new(); cases.len()]; paths.len()];
+    // Interleaved: each repetition runs every case on every path once, so drift of the shared
+    // machine hits all alike.
     for _ in 0..REPETITIONS {
-        for (k, (_, make)) in cases.iter().enumerate() {
-            let mut m = model(make());
-            let (wall, cpu) = time_advance(&mut m, SIMULATED, 1e-3);
-            samples[k].push(wall / SIMULATED);
-            cpu_samples[k].push(cpu / SIMULATED);
+        for (i, &isa) in paths.iter().enumerate() {
+            for (k, (_, make)) in cases.iter().enumerate() {
+                let mut m = model(make());
+                let (wall, cpu) = time_advance_on(isa, &mut m, SIMULATED, 1e-3);
+                samples[i][k].push(wall / SIMULATED);
+                cpu_samples[i][k].push(cpu / SIMULATED);
+            }
         }
     }
-    for (((name, _), s), c) in cases.iter().zip(&samples).zip(&cpu_samples) {
-        let (lo, hi) = spread(s);
-        let rtf = median(s.clone());
-        let cpu = median(c.clone());
-        println!(
-            "{name:<58} RTF wall {rtf:6.3} [{lo:.3}..{hi:.3}], thread CPU {cpu:6.3} \
-             = {:5.0} ns CPU per RK4 step",
-            cpu * 1e3
-        );
+    for (k, (name, _)) in cases.iter().enumerate() {
+        let baseline = median(cpu_samples[0][k].clone());
+        for (i, isa) in paths.iter().enumerate() {
+            let s = &samples[i][k];
+            let (lo, hi) = spread(s);
+            let rtf = median(s.clone());
+            let cpu = median(cpu_samples[i][k].clone());
+            println!(
+                "{name:<58} {:<8} RTF wall {rtf:6.3} [{lo:.3}..{hi:.3}], thread CPU {cpu:6.3} \
+                 = {:5.0} ns CPU per RK4 step = {:4.0} ns per RHS; {:.2}x the baseline",
+                isa.name(),
+                cpu * 1e3,
+                cpu * 1e3 / 4.0,
+                baseline / cpu
+            );
+        }
     }
     println!();
+}
+
+/// Two instances stepping on two threads against one (a bogie's axle boxes in a parallel
+/// co-simulation master), on the chosen path.
+fn two_thread_throughput() {
+    const SIMULATED: f64 = 0.1;
+    const REPETITIONS: usize = 5;
+    let isa = Isa::of_process().0;
+    let (mut one, mut two) = (Vec::new(), Vec::new());
+    for _ in 0..REPETITIONS {
+        let mut m = model(healthy());
+        let start = Instant::now();
+        time_advance_on(isa, &mut m, SIMULATED, 1e-3);
+        one.push(SIMULATED / start.elapsed().as_secs_f64());
+        let start = Instant::now();
+        std::thread::scope(|scope| {
+            for _ in 0..2 {
+                scope.spawn(|| {
+                    let mut m = model(healthy());
+                    time_advance_on(isa, &mut m, SIMULATED, 1e-3);
+                });
+            }
+        });
+        two.push(2.0 * SIMULATED / start.elapsed().as_secs_f64());
+    }
+    let (one, two) = (median(one), median(two));
+    println!(
+        "== throughput, healthy Table 1 at 1 µs on {}: one instance {one:.3} simulated s per s; \
+         two instances on two threads {two:.3} simulated s per s together ({:.2}x one; \
+         median of {REPETITIONS})\n",
+        isa.name(),
+        two / one
+    );
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -823,8 +886,9 @@ fn profile_only() {
     let (wall, cpu) = time_advance(&mut m, 0.02, 1e-3);
     println!(
         "profile-only: 0.02 s healthy in {wall:.3} s wall, {cpu:.3} s thread CPU, {} RHS \
-         evaluations",
-        m.rhs_evaluations()
+         evaluations, on the {} instruction-set path",
+        m.rhs_evaluations(),
+        Isa::of_process().0.name()
     );
 }
 
@@ -895,6 +959,10 @@ fn main() {
         return;
     }
     real_time_factors();
+    if has("--rtf-only") {
+        return;
+    }
+    two_thread_throughput();
     roller_scaling();
     c_abi_overhead();
     heap_of_models();

@@ -1,10 +1,11 @@
 //! Contact laws: Hertz line contact (Eq. 2), contact damping (Eq. 4, clamped), traction (Eqs. 5–6).
 //!
-//! δ^(10/9) and e^x come from [`FastMath`]'s tables (within 3 ulp of exact; see there), which
-//! is why the laws are methods of [`ContactLaws`].
+//! δ^(10/9) and e^x come from the branch-free kernels of `fastmath.rs` (within 4 and 2 ulp of
+//! exact; see there). Every law here is branch-free too, so the race-contact pass evaluates
+//! them over chunks of contacts that vectorize (dynamics.rs).
 
 use super::elementary;
-use super::fastmath::{FastMath, tables};
+use super::fastmath;
 
 /// Coefficients of the traction law k(v) = (A + B v) e^(−C v) + D, v = |slip| in m/s (Eq. 6).
 const TRACTION_A: f64 = -0.04;
@@ -34,7 +35,8 @@ pub struct ContactLaws {
     /// 2 ζ √(10/9 · K_c) for [`ContactDamping::Ratio`] (0 for the constant model), so that
     /// c = this · √(m_eff · Q/δ).
     ratio_factor: f64,
-    math: &'static FastMath,
+    /// c_rr for [`ContactDamping::Constant`] (0 for the ratio model).
+    constant_damping: f64,
 }
 
 impl ContactLaws {
@@ -47,29 +49,23 @@ impl ContactLaws {
             stiffness,
             damping,
             ratio_factor,
-            math: tables(),
-        }
-    }
-
-    /// The damping coefficient c [N·s/m] of a contact with deflection δ > 0, load Q = Q(δ) and
-    /// effective mass `mass` [kg] (the roller for a race contact, half of it between rollers).
-    #[inline]
-    pub fn damping_coefficient(&self, deflection: f64, load: f64, mass: f64) -> f64 {
-        match self.damping {
-            ContactDamping::Constant(c) => c,
-            // k_lin = (10/9) K_c δ^(1/9) = (10/9) Q/δ, so c = 2ζ √((10/9) (Q/δ) m).
-            ContactDamping::Ratio(_) => self.ratio_factor * (mass * load / deflection).sqrt(),
+            constant_damping: match damping {
+                ContactDamping::Constant(c) => c,
+                ContactDamping::Ratio(_) => 0.0,
+            },
         }
     }
 
     /// Hertz line-contact load Q = K_c δ^(10/9) for δ > 0, else 0 (Eq. 2): δ [m] → Q [N].
-    #[inline]
+    #[inline(always)]
     pub fn load(&self, deflection: f64) -> f64 {
-        self.stiffness * self.math.ten_ninths_power(deflection)
+        self.stiffness * fastmath::ten_ninths_power(deflection)
     }
 
-    /// Normal force of a damped contact N = max(Q + c δ̇, 0) [N] (Eq. 4), c from
-    /// [`ContactLaws::damping_coefficient`] with the effective mass `mass` [kg], and the power
+    /// Normal force of a damped contact N = max(Q + c δ̇, 0) [N] (Eq. 4), c the constant
+    /// c_rr or, for the damping-ratio law, c = 2ζ √((10/9) (Q/δ) m), since k_lin = (10/9) K_c δ^(1/9)
+    /// = (10/9) Q/δ, with the effective mass `mass` [kg] (the roller for a race contact, half of
+    /// it between rollers), and the power
     /// the contact dissipates, (N − Q) δ̇ ≥ 0 [W]: c δ̇² while it pushes, −Q δ̇ while the clamp
     /// holds it at zero.
     ///
@@ -79,22 +75,45 @@ impl ContactLaws {
     /// contact (δ ≤ 0), no force, whatever δ̇.
     #[inline]
     pub fn damped_normal_force(&self, deflection: f64, rate: f64, mass: f64) -> (f64, f64) {
-        if deflection > 0.0 {
-            let load = self.load(deflection);
-            let force = (load + self.damping_coefficient(deflection, load, mass) * rate).max(0.0);
-            (force, (force - load) * rate)
-        } else {
-            (0.0, 0.0)
+        match self.damping {
+            ContactDamping::Constant(_) => {
+                self.damped_normal_force_of::<false>(deflection, rate, mass)
+            }
+            ContactDamping::Ratio(_) => self.damped_normal_force_of::<true>(deflection, rate, mass),
         }
+    }
+
+    /// [`ContactLaws::damped_normal_force`] for a damping model known at compile time (`RATIO`:
+    /// [`ContactDamping::Ratio`], else the constant c_rr), branch-free: the race-contact pass
+    /// calls it in loops that vectorize, with the model's choice taken once outside the loop.
+    #[inline(always)]
+    pub fn damped_normal_force_of<const RATIO: bool>(
+        &self,
+        deflection: f64,
+        rate: f64,
+        mass: f64,
+    ) -> (f64, f64) {
+        // Q = 0 for δ ≤ 0 (the kernel's own rule).
+        let load = self.load(deflection);
+        let damping = if RATIO {
+            self.ratio_factor * (mass * load / deflection).sqrt()
+        } else {
+            self.constant_damping
+        };
+        let force = (load + damping * rate).max(0.0);
+        // No contact, no force, whatever δ̇ (and whatever 0/δ gave the ratio law).
+        let force = if deflection > 0.0 { force } else { 0.0 };
+        (force, (force - load) * rate)
     }
 
     /// Signed traction coefficient κ(v_s) = sign(v_s) k(|v_s|) (Eqs. 5–6); the traction force
     /// on the roller is κ N along the contact tangent. k(0) = 0, so κ is continuous through zero
     /// slip. Its maximum is 0.0508 at |v_s| = 1.963 m/s.
-    #[inline]
+    #[inline(always)]
     pub fn traction_coefficient(&self, slip: f64) -> f64 {
         let speed = slip.abs();
-        let k = (TRACTION_A + TRACTION_B * speed) * self.math.exp(-TRACTION_C * speed) + TRACTION_D;
+        let k = (TRACTION_A + TRACTION_B * speed) * fastmath::exp_nonpositive(-TRACTION_C * speed)
+            + TRACTION_D;
         k.copysign(slip)
     }
 }
@@ -177,7 +196,7 @@ mod tests {
             let h = 2e-8;
             let (mut peaks, mut last, mut rising) = (Vec::new(), y[0], false);
             for _ in 0..200_000 {
-                rk4_step(&mut y, h, &mut work, |_, y, dy| {
+                rk4_step(&mut y, h, &mut work, |_, y: &[f64], dy: &mut [f64]| {
                     let outer = laws.damped_normal_force(preload + y[0], y[1], 0.5 * m).0;
                     let inner = laws.damped_normal_force(preload - y[0], -y[1], 0.5 * m).0;
                     dy[0] = y[1];

@@ -3,8 +3,8 @@
 //! A defect of width W_d reduces the deflection of the contact that crosses it by
 //! δ_d = H sin(π φ/φ_d) for 0 ≤ φ ≤ φ_d (Eqs. 14–15, 19–20), φ the angle into the defect zone.
 //! Angles follow docs/model.md §1 (from +Y towards +Z); the zone starts at its angular position and
-//! extends in the +θ direction. The angle into the zone is taken with `rem_euclid` of the
-//! difference, so it never goes negative (the paper's Eq. 18, a difference of two `mod`s, can).
+//! extends in the +θ direction. The angle into the zone is the difference reduced to [0, 2π)
+//! (`elementary::wrap_angle`), so it never goes negative (the paper's Eq. 18, a difference of two `mod`s, can).
 
 use super::elementary;
 use serde::{Deserialize, Serialize};
@@ -110,16 +110,16 @@ pub struct Defects {
     pub roller: Option<(usize, DefectShape, DefectShape)>,
 }
 
-/// Angle into an outer-race defect zone: rem_euclid(θ_j − φ0, 2π) (Eq. 18, corrected).
+/// Angle into an outer-race defect zone: (θ_j − φ0) mod 2π (Eq. 18, corrected).
 #[inline]
 pub fn outer_race_angle(azimuth: f64, position: f64) -> f64 {
-    (azimuth - position).rem_euclid(std::f64::consts::TAU)
+    elementary::wrap_angle(azimuth - position)
 }
 
-/// Angle into an inner-race defect zone: rem_euclid(θ_j − θ_i − φ0, 2π) (Eq. 18, corrected).
+/// Angle into an inner-race defect zone: (θ_j − θ_i − φ0) mod 2π (Eq. 18, corrected).
 #[inline]
 pub fn inner_race_angle(azimuth: f64, ring_angle: f64, position: f64) -> f64 {
-    (azimuth - ring_angle - position).rem_euclid(std::f64::consts::TAU)
+    elementary::wrap_angle(azimuth - ring_angle - position)
 }
 
 /// Angles into a roller defect at the outer and the inner contact (Eq. 24, corrected): the spin
@@ -129,8 +129,8 @@ pub fn inner_race_angle(azimuth: f64, ring_angle: f64, position: f64) -> f64 {
 pub fn roller_angles(spin: f64, azimuth: f64) -> (f64, f64) {
     let eta = spin - azimuth;
     (
-        eta.rem_euclid(std::f64::consts::TAU),
-        (eta + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU),
+        elementary::wrap_angle(eta),
+        elementary::wrap_angle(eta + std::f64::consts::PI),
     )
 }
 

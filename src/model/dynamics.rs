@@ -39,7 +39,7 @@ use super::elementary;
 use super::error::ModelError;
 use super::frequencies::Frequencies;
 use super::input_trajectory::InputDerivatives;
-use super::integrator::{Rk4Workspace, StageTime, rk4_step};
+use super::integrator::{RightHandSide, Rk4Workspace, StageTime, rk4_step};
 use super::parameters::{
     ContactDampingModel, Derived, GRAVITY, Inputs, MAX_ROLLERS, Parameters, WheelRailMode,
 };
@@ -425,9 +425,10 @@ impl AzimuthCache {
 
     /// Anchors the orbital angles `theta` of the step's start, computing sin and cos of the
     /// anchors that moved.
+    #[inline(always)]
     pub fn refresh(&mut self, theta: &[f64]) {
         for (j, &t) in theta.iter().enumerate() {
-            let anchor = (t * (1.0 / ANCHOR_SPACING)).round() * ANCHOR_SPACING;
+            let anchor = elementary::nearest_integer(t * (1.0 / ANCHOR_SPACING)) * ANCHOR_SPACING;
             // NaN never equals itself: a new cache computes every anchor.
             if anchor != self.anchor[j] {
                 let (s, c) = elementary::sin_cos(anchor);
@@ -438,18 +439,60 @@ impl AzimuthCache {
         }
     }
 
-    /// (sin θ, cos θ) of roller `j` at angle `theta`.
-    #[inline]
-    pub fn sin_cos(&self, j: usize, theta: f64) -> (f64, f64) {
-        let d = theta - self.anchor[j];
-        if d.abs() > 1e-3 {
-            return elementary::sin_cos(theta);
+    /// (sin θ, cos θ) of every roller at the angles `theta` into `sin` and `cos`: first the
+    /// series about the anchors for all rollers (a loop without branches, which vectorizes),
+    /// then the direct `sin_cos` for the rare roller farther than 1e-3 rad from its anchor.
+    #[inline(always)]
+    pub fn sin_cos_all(&self, theta: &[f64], sin: &mut [f64], cos: &mut [f64]) {
+        let n = theta.len();
+        let (sin, cos) = (&mut sin[..n], &mut cos[..n]);
+        let (anchor, sin_a, cos_a) = (&self.anchor[..n], &self.sin[..n], &self.cos[..n]);
+        for j in 0..n {
+            let d = theta[j] - anchor[j];
+            let d2 = d * d;
+            let sin_d = d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
+            let cos_d = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0));
+            let (s, c) = (sin_a[j], cos_a[j]);
+            sin[j] = s * cos_d + c * sin_d;
+            cos[j] = c * cos_d - s * sin_d;
         }
-        let d2 = d * d;
-        let sin_d = d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
-        let cos_d = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0));
-        let (s, c) = (self.sin[j], self.cos[j]);
-        (s * cos_d + c * sin_d, c * cos_d - s * sin_d)
+        for j in 0..n {
+            if (theta[j] - anchor[j]).abs() > 1e-3 {
+                (sin[j], cos[j]) = elementary::sin_cos(theta[j]);
+            }
+        }
+    }
+}
+
+/// The right-hand side of one substep: [`derivatives`] at the stage's inputs. A struct with an
+/// `#[inline(always)]` method, not a closure, so that the whole substep inlines into each
+/// instruction-set copy of the step (`integrator::RightHandSide`).
+struct SubstepRhs<'a> {
+    constants: &'a Constants,
+    stage: &'a [Inputs; 3],
+    reference_z: f64,
+    azimuths: &'a AzimuthCache,
+    scratch: &'a mut Scratch,
+}
+
+impl RightHandSide for SubstepRhs<'_> {
+    #[inline(always)]
+    fn evaluate(&mut self, time: StageTime, y: &[f64], dy: &mut [f64]) {
+        let inputs = match time {
+            StageTime::Start => &self.stage[0],
+            StageTime::Middle => &self.stage[1],
+            StageTime::End => &self.stage[2],
+        };
+        derivatives(
+            self.constants,
+            inputs,
+            self.reference_z,
+            y,
+            dy,
+            Some(self.azimuths),
+            self.scratch,
+            None,
+        )
     }
 }
 
@@ -479,10 +522,108 @@ impl Default for Probe {
     }
 }
 
+/// What the defects do to the contacts of every roller (one row per field of [`DefectTerms`],
+/// so that the race-contact pass reads them as arrays).
+#[derive(Debug, Clone)]
+struct DefectRows {
+    reduction: [f64; MAX_ROLLERS],
+    rate: [f64; MAX_ROLLERS],
+    slope_azimuth: [f64; MAX_ROLLERS],
+    slope_ring: [f64; MAX_ROLLERS],
+    slope_spin: [f64; MAX_ROLLERS],
+}
+
+impl DefectRows {
+    fn new() -> Self {
+        let z = [0.0; MAX_ROLLERS];
+        DefectRows {
+            reduction: z,
+            rate: z,
+            slope_azimuth: z,
+            slope_ring: z,
+            slope_spin: z,
+        }
+    }
+
+    #[inline(always)]
+    fn set(&mut self, j: usize, t: DefectTerms) {
+        self.reduction[j] = t.reduction;
+        self.rate[j] = t.rate;
+        self.slope_azimuth[j] = t.slope_azimuth;
+        self.slope_ring[j] = t.slope_ring;
+        self.slope_spin[j] = t.slope_spin;
+    }
+}
+
+/// Width of the chunks in which the race-contact pass evaluates the contact laws: eight
+/// doubles, one AVX-512 register, two AVX2 and four SSE2 registers. The chunk is a
+/// fixed-length loop that the compiler turns into vector instructions of whatever width the
+/// instruction set has; every lane does the same operations in the same order, so the result
+/// does not depend on the width (fmi2::dispatch_unsafe).
+pub(super) const LANES: usize = 8;
+/// Room for the loaded race contacts of all rollers (inner and outer), padded to whole chunks.
+const CONTACTS: usize = 2 * MAX_ROLLERS + LANES;
+/// Index of the outer contact of roller 0 in the per-contact arrays (inner contact j at j).
+const OUTER: usize = MAX_ROLLERS;
+
+/// The race contacts of one evaluation (pass 4 of [`derivatives`]), per contact: inner contact
+/// of roller j at index j, outer at [`OUTER`] + j; and the dense list of the loaded ones.
+#[derive(Debug, Clone)]
+struct ContactRows {
+    deflection: [f64; 2 * MAX_ROLLERS],
+    rate: [f64; 2 * MAX_ROLLERS],
+    slip: [f64; 2 * MAX_ROLLERS],
+    load: [f64; 2 * MAX_ROLLERS],
+    traction: [f64; 2 * MAX_ROLLERS],
+    power: [f64; 2 * MAX_ROLLERS],
+    /// Unit normal of the inner contact (from the inner-ring centre to the roller's) and the
+    /// inverse distance of the centres.
+    inner_nx: [f64; MAX_ROLLERS],
+    inner_nz: [f64; MAX_ROLLERS],
+    inner_inverse: [f64; MAX_ROLLERS],
+    /// Forces of roller j on the inner and the outer ring, and its torque on the inner ring.
+    inner_fy: [f64; MAX_ROLLERS],
+    inner_fz: [f64; MAX_ROLLERS],
+    outer_fy: [f64; MAX_ROLLERS],
+    outer_fz: [f64; MAX_ROLLERS],
+    inner_torque: [f64; MAX_ROLLERS],
+    /// The loaded contacts: their indices and, densely, (δ, δ̇, v_s) in and (N, F_t, power)
+    /// out, padded to whole chunks with a harmless contact.
+    loaded: [usize; CONTACTS],
+    dense_in: [[f64; CONTACTS]; 3],
+    dense_out: [[f64; CONTACTS]; 3],
+}
+
+impl ContactRows {
+    fn new() -> Self {
+        let z = [0.0; MAX_ROLLERS];
+        let zz = [0.0; 2 * MAX_ROLLERS];
+        ContactRows {
+            deflection: zz,
+            rate: zz,
+            slip: zz,
+            load: zz,
+            traction: zz,
+            power: zz,
+            inner_nx: z,
+            inner_nz: z,
+            inner_inverse: z,
+            inner_fy: z,
+            inner_fz: z,
+            outer_fy: z,
+            outer_fz: z,
+            inner_torque: z,
+            loaded: [0; CONTACTS],
+            dense_in: [[0.0; CONTACTS]; 3],
+            dense_out: [[0.0; CONTACTS]; 3],
+        }
+    }
+}
+
 /// Per-roller working arrays of one right-hand-side evaluation, one array per quantity. The
 /// model owns one, so an evaluation neither allocates nor zeroes memory: every array is written
-/// (for rollers 0..N) before it is read in the same evaluation, except the defect reductions,
-/// which a model without defects never writes and which keep the zeros of [`Scratch::new`].
+/// (for rollers 0..N) before it is read in the same evaluation, except the defect rows, which
+/// a model without defects never writes and which keep the zeros of [`Scratch::new`].
 #[derive(Debug, Clone)]
 pub(super) struct Scratch {
     sin: [f64; MAX_ROLLERS],
@@ -491,12 +632,12 @@ pub(super) struct Scratch {
     pz: [f64; MAX_ROLLERS],
     vx: [f64; MAX_ROLLERS],
     vz: [f64; MAX_ROLLERS],
+    /// 1/r_j.
+    inverse_radius: [f64; MAX_ROLLERS],
     /// What the defects do at the inner and outer contacts (Eqs. 14–24).
-    inner_defect: [DefectTerms; MAX_ROLLERS],
-    outer_defect: [DefectTerms; MAX_ROLLERS],
-    /// Normal loads of the race contacts [N].
-    inner_load: [f64; MAX_ROLLERS],
-    outer_load: [f64; MAX_ROLLERS],
+    inner_defect: DefectRows,
+    outer_defect: DefectRows,
+    contacts: ContactRows,
     /// Force of the race contacts on roller j [N] and its spin moment [N·m].
     fy: [f64; MAX_ROLLERS],
     fz: [f64; MAX_ROLLERS],
@@ -516,10 +657,10 @@ impl Scratch {
             pz: z,
             vx: z,
             vz: z,
-            inner_defect: [DefectTerms::default(); MAX_ROLLERS],
-            outer_defect: [DefectTerms::default(); MAX_ROLLERS],
-            inner_load: z,
-            outer_load: z,
+            inverse_radius: z,
+            inner_defect: DefectRows::new(),
+            outer_defect: DefectRows::new(),
+            contacts: ContactRows::new(),
             fy: z,
             fz: z,
             moment: z,
@@ -529,21 +670,71 @@ impl Scratch {
     }
 }
 
-/// Normal load and traction force (along the contact tangent, on the roller) of one damped
-/// race contact with deflection `deflection` > 0, deflection rate `rate` and slip `slip`
-/// (Eqs. 2, 4–6), and the power it dissipates (damping and traction slip) [N, N, W].
+/// Normal load, traction force (along the contact tangent, on the roller) and dissipated power
+/// (damping and traction slip) of damped race contacts with deflections `deflection`, rates
+/// `rate` and slips `slip` (Eqs. 2, 4–6) [N, N, W], for one chunk of [`LANES`] contacts. The
+/// damping law and whether there is traction are compile-time choices (`RATIO`, `TRACTION`),
+/// taken once per evaluation outside the loop; the body has no branch, so it vectorizes.
 #[inline(always)]
-fn race_contact(c: &Constants, deflection: f64, rate: f64, slip: f64) -> (f64, f64, f64) {
-    let (load, damping_power) = c
-        .contact
-        .damped_normal_force(deflection, rate, c.contact_mass);
-    let ft = if c.traction {
-        c.contact.traction_coefficient(slip) * load
-    } else {
-        0.0
-    };
-    // The traction acts along the slip: its power κ N v_s ≥ 0 is lost.
-    (load, ft, damping_power + ft * slip)
+fn race_contact_chunk<const RATIO: bool, const TRACTION: bool>(
+    c: &Constants,
+    [deflection, rate, slip]: [&[f64; LANES]; 3],
+    [load, traction, power]: [&mut [f64; LANES]; 3],
+) {
+    for l in 0..LANES {
+        let (n, damping_power) =
+            c.contact
+                .damped_normal_force_of::<RATIO>(deflection[l], rate[l], c.contact_mass);
+        let ft = if TRACTION {
+            c.contact.traction_coefficient(slip[l]) * n
+        } else {
+            0.0
+        };
+        load[l] = n;
+        traction[l] = ft;
+        // The traction acts along the slip: its power κ N v_s ≥ 0 is lost.
+        power[l] = damping_power + ft * slip[l];
+    }
+}
+
+/// The contact laws of the `count` loaded contacts of `dense_in` into `dense_out`, chunk by
+/// chunk (the lanes past `count` hold a harmless contact and are ignored).
+#[inline(always)]
+fn race_contact_laws<const RATIO: bool, const TRACTION: bool>(
+    c: &Constants,
+    count: usize,
+    dense_in: &[[f64; CONTACTS]; 3],
+    dense_out: &mut [[f64; CONTACTS]; 3],
+) {
+    let [d, r, s] = dense_in;
+    let [load, traction, power] = dense_out;
+    for k in 0..count.div_ceil(LANES) {
+        let at = k * LANES;
+        race_contact_chunk::<RATIO, TRACTION>(
+            c,
+            [chunk(d, at), chunk(r, at), chunk(s, at)],
+            [
+                chunk_mut(load, at),
+                chunk_mut(traction, at),
+                chunk_mut(power, at),
+            ],
+        );
+    }
+}
+
+/// The [`LANES`] values of `row` from `at`.
+#[inline(always)]
+fn chunk(row: &[f64], at: usize) -> &[f64; LANES] {
+    row[at..at + LANES]
+        .try_into()
+        .expect("a chunk has LANES values")
+}
+
+#[inline(always)]
+fn chunk_mut(row: &mut [f64], at: usize) -> &mut [f64; LANES] {
+    (&mut row[at..at + LANES])
+        .try_into()
+        .expect("a chunk has LANES values")
 }
 
 /// Roller–roller contact between centres (x_j, z_j) and (x_k, z_k) with velocities (Eqs. 2, 4,
@@ -590,30 +781,198 @@ struct RingLoads {
     dissipated: f64,
 }
 
+/// The rollers' kinematics a race-contact pass reads: polar state (r, ṙ, θ̇, ω_b), e_r =
+/// (cos θ, sin θ), 1/r, and centres and velocities relative to the outer ring.
+struct RollerRows<'a> {
+    radius: &'a [f64],
+    radial_rate: &'a [f64],
+    orbital_rate: &'a [f64],
+    spin_rate: &'a [f64],
+    sin: &'a [f64],
+    cos: &'a [f64],
+    inverse_radius: &'a [f64],
+    px: &'a [f64],
+    pz: &'a [f64],
+    vx: &'a [f64],
+    vz: &'a [f64],
+}
+
 /// The race contacts of all rollers (pass 4 of [`derivatives`]): loads, the forces and moment
 /// on each roller, and the loads on the rings. Positions and velocities are relative to the
 /// outer-ring centre (the roller frame of docs/model.md §8), so the outer race is centred at the
-/// origin and at rest, and `rings.inner` is c_r − c_o and ċ_r − ċ_o. The loop is scalar and
-/// branches per contact: δ^(10/9) and the traction law's exponential are most of a loaded
-/// contact's cost, and an unloaded one skips them (a branch-free, vectorized loop was slower;
-/// README, Performance). Its own function, so that it shows by name in `make profile`.
-#[inline(never)]
-#[allow(clippy::too_many_arguments)]
+/// origin and at rest, and `rings.inner` is c_r − c_o and ċ_r − ċ_o.
+///
+/// In five steps, none of which branches per contact except the last, scalar one:
+/// 1. geometry of both contacts of every roller (a loop over rollers that vectorizes): the
+///    inner contact from the distance of the centres; the outer one in the frame's own polar
+///    coordinates, δ_o = r + r_b − R_o − δ_d, δ̇_o = ṙ − δ̇_d, v_s = −r θ̇ − ω_b r_b (the
+///    outer-ring centre is the frame's origin, so n = e_r and ṗ·e_r = ṙ, ṗ·e_θ = r θ̇ exactly);
+/// 2. the loaded contacts (δ > 0) gathered into a dense list, inner and outer alike;
+/// 3. the contact laws over that list in chunks of [`LANES`] (δ^(10/9), damping, traction and
+///    its exponential: most of the cost, and only for the contacts that carry load);
+/// 4. the loads scattered back, and the forces and moments of every roller (vectorizes);
+/// 5. the ring sums, in roller order.
+#[inline(always)]
 fn race_contacts(
     c: &Constants,
     rings: &RingKinematics,
-    [px, pz, vx, vz]: [&[f64]; 4],
-    spin_rate: &[f64],
-    [inner_defect, outer_defect]: [&[DefectTerms]; 2],
-    [inner_load, outer_load]: [&mut [f64]; 2],
+    rollers: &RollerRows,
+    [inner_defect, outer_defect]: [&DefectRows; 2],
+    work: &mut ContactRows,
     [fy, fz, moment]: [&mut [f64]; 3],
 ) -> RingLoads {
     let [yr, zr, vyr, vzr] = rings.inner;
-    let n = px.len();
-    let (pz, vx, vz, spin_rate) = (&pz[..n], &vx[..n], &vz[..n], &spin_rate[..n]);
-    let (inner_defect, outer_defect) = (&inner_defect[..n], &outer_defect[..n]);
-    let (inner_load, outer_load) = (&mut inner_load[..n], &mut outer_load[..n]);
-    let (fy, fz, moment) = (&mut fy[..n], &mut fz[..n], &mut moment[..n]);
+    let n = rollers.px.len();
+    let (rb, ri, ro) = (c.roller_radius, c.inner_radius, c.outer_radius);
+    let w = work;
+
+    // 1. Geometry.
+    {
+        let (px, pz, vx, vz) = (
+            &rollers.px[..n],
+            &rollers.pz[..n],
+            &rollers.vx[..n],
+            &rollers.vz[..n],
+        );
+        let spin_rate = &rollers.spin_rate[..n];
+        let (radius, radial_rate) = (&rollers.radius[..n], &rollers.radial_rate[..n]);
+        let orbital_rate = &rollers.orbital_rate[..n];
+        let (inner_reduction, inner_rate) = (&inner_defect.reduction[..n], &inner_defect.rate[..n]);
+        let (outer_reduction, outer_rate) = (&outer_defect.reduction[..n], &outer_defect.rate[..n]);
+        let (deflection, rest) = w.deflection.split_at_mut(OUTER);
+        let (deflection, outer_deflection) = (&mut deflection[..n], &mut rest[..n]);
+        let (rate, rest) = w.rate.split_at_mut(OUTER);
+        let (rate, outer_rate_out) = (&mut rate[..n], &mut rest[..n]);
+        let (slip, rest) = w.slip.split_at_mut(OUTER);
+        let (slip, outer_slip) = (&mut slip[..n], &mut rest[..n]);
+        let (nx_out, nz_out, inverse_out) = (
+            &mut w.inner_nx[..n],
+            &mut w.inner_nz[..n],
+            &mut w.inner_inverse[..n],
+        );
+        for j in 0..n {
+            let (dx, dz) = (px[j] - yr, pz[j] - zr);
+            let dist = (dx * dx + dz * dz).sqrt();
+            let inverse = 1.0 / dist;
+            let (nx, nz) = (dx * inverse, dz * inverse);
+            let (rvx, rvz) = (vyr - vx[j], vzr - vz[j]);
+            deflection[j] = ri + rb - dist - inner_reduction[j];
+            // δ̇_i = −n·(ṗ − ċ_r) − dδ_d/dt; v_s = t·(ċ_r − ṗ) + ω_i R_i + ω_b r_b, t = (−n_z, n_y)
+            rate[j] = nx * rvx + nz * rvz - inner_rate[j];
+            slip[j] = -nz * rvx + nx * rvz + rings.inner_surface_speed + spin_rate[j] * rb;
+            nx_out[j] = nx;
+            nz_out[j] = nz;
+            inverse_out[j] = inverse;
+            outer_deflection[j] = radius[j] + rb - ro - outer_reduction[j];
+            outer_rate_out[j] = radial_rate[j] - outer_rate[j];
+            outer_slip[j] = -(radius[j] * orbital_rate[j]) - spin_rate[j] * rb;
+        }
+    }
+
+    // 2. The loaded contacts, densely (branch-free: every index is written, the count moves
+    // only past a loaded one).
+    let mut count = 0;
+    for side in [0, OUTER] {
+        for k in side..side + n {
+            w.loaded[count] = k;
+            count += usize::from(w.deflection[k] > 0.0);
+        }
+    }
+    {
+        let [d, r, s] = &mut w.dense_in;
+        for i in 0..count {
+            let k = w.loaded[i];
+            (d[i], r[i], s[i]) = (w.deflection[k], w.rate[k], w.slip[k]);
+        }
+        // The rest of the last chunk: 1 µm, at rest (any finite contact would do).
+        for i in count..count.next_multiple_of(LANES) {
+            (d[i], r[i], s[i]) = (1e-6, 0.0, 0.0);
+        }
+    }
+
+    // 3. The contact laws.
+    match (c.contact.damping, c.traction) {
+        (ContactDamping::Constant(_), true) => {
+            race_contact_laws::<false, true>(c, count, &w.dense_in, &mut w.dense_out)
+        }
+        (ContactDamping::Constant(_), false) => {
+            race_contact_laws::<false, false>(c, count, &w.dense_in, &mut w.dense_out)
+        }
+        (ContactDamping::Ratio(_), true) => {
+            race_contact_laws::<true, true>(c, count, &w.dense_in, &mut w.dense_out)
+        }
+        (ContactDamping::Ratio(_), false) => {
+            race_contact_laws::<true, false>(c, count, &w.dense_in, &mut w.dense_out)
+        }
+    }
+
+    // 4. Loads back to their contacts, then the forces.
+    for row in [&mut w.load, &mut w.traction, &mut w.power] {
+        row[..n].fill(0.0);
+        row[OUTER..OUTER + n].fill(0.0);
+    }
+    {
+        let [load, traction, power] = &w.dense_out;
+        for i in 0..count {
+            let k = w.loaded[i];
+            (w.load[k], w.traction[k], w.power[k]) = (load[i], traction[i], power[i]);
+        }
+    }
+    {
+        let (load, outer_load) = w.load.split_at(OUTER);
+        let (load, outer_load) = (&load[..n], &outer_load[..n]);
+        let (ft, outer_ft) = w.traction.split_at(OUTER);
+        let (ft, outer_ft) = (&ft[..n], &outer_ft[..n]);
+        let (nx, nz, inverse) = (&w.inner_nx[..n], &w.inner_nz[..n], &w.inner_inverse[..n]);
+        let (sin, cos, inverse_radius) = (
+            &rollers.sin[..n],
+            &rollers.cos[..n],
+            &rollers.inverse_radius[..n],
+        );
+        let (inner_fy, inner_fz, outer_fy, outer_fz, inner_torque) = (
+            &mut w.inner_fy[..n],
+            &mut w.inner_fz[..n],
+            &mut w.outer_fy[..n],
+            &mut w.outer_fz[..n],
+            &mut w.inner_torque[..n],
+        );
+        let (fy, fz, moment) = (&mut fy[..n], &mut fz[..n], &mut moment[..n]);
+        let (inner_slope, inner_ring_slope, inner_spin_slope) = (
+            &inner_defect.slope_azimuth[..n],
+            &inner_defect.slope_ring[..n],
+            &inner_defect.slope_spin[..n],
+        );
+        let (outer_slope, outer_spin_slope) = (
+            &outer_defect.slope_azimuth[..n],
+            &outer_defect.slope_spin[..n],
+        );
+        for j in 0..n {
+            // Inner contact: N along +n on the roller, the traction and the tangential force of
+            // a defect's slope (energy-consistent defects) along t = (−n_z, n_y).
+            let (load_i, ft_i) = (load[j], ft[j]);
+            let tangential = ft_i + load_i * inner_slope[j] * inverse[j];
+            let fy_i = load_i * nx[j] - tangential * nz[j];
+            let fz_i = load_i * nz[j] + tangential * nx[j];
+            // Outer contact: N along −e_r, the tangential force along e_θ.
+            let (load_o, ft_o) = (outer_load[j], outer_ft[j]);
+            let tangential = ft_o + load_o * outer_slope[j] * inverse_radius[j];
+            let fy_o = -load_o * cos[j] - tangential * sin[j];
+            let fz_o = -load_o * sin[j] + tangential * cos[j];
+            fy[j] = fy_i + fy_o;
+            fz[j] = fz_i + fz_o;
+            moment[j] = -(rb * ft_i)
+                + rb * ft_o
+                + load_i * inner_spin_slope[j]
+                + load_o * outer_spin_slope[j];
+            inner_fy[j] = fy_i;
+            inner_fz[j] = fz_i;
+            outer_fy[j] = fy_o;
+            outer_fz[j] = fz_o;
+            inner_torque[j] = load_i * inner_ring_slope[j] - ri * ft_i;
+        }
+    }
+
+    // 5. The rings, in roller order.
     let mut ring = RingLoads {
         inner: [0.0; 2],
         outer: [0.0; 2],
@@ -621,73 +980,12 @@ fn race_contacts(
         dissipated: 0.0,
     };
     for j in 0..n {
-        let spin_rate = spin_rate[j];
-        let (inner_d, outer_d) = (&inner_defect[j], &outer_defect[j]);
-
-        // Inner race contact: in contact only within R_i + r_b − δ_d of the ring centre, which
-        // the squared distance tells without a square root (margin 1e-12).
-        let (dx, dz) = (px[j] - yr, pz[j] - zr);
-        let squared = dx * dx + dz * dz;
-        let reach = c.inner_radius + c.roller_radius - inner_d.reduction;
-        let (mut load_i, mut ft_i, mut fx_i, mut fz_i, mut spin_i) = (0.0, 0.0, 0.0, 0.0, 0.0);
-        if squared < reach * reach * (1.0 + 1e-12) {
-            let dist = squared.sqrt();
-            let deflection = c.inner_radius + c.roller_radius - dist - inner_d.reduction;
-            if deflection > 0.0 {
-                let inverse = 1.0 / dist;
-                let (nx, nz) = (dx * inverse, dz * inverse);
-                let (tx, tz) = (-nz, nx);
-                let (rvx, rvz) = (vyr - vx[j], vzr - vz[j]);
-                // δ̇_i = −n·(ṗ − ċ_r) − dδ_d/dt
-                let rate = nx * rvx + nz * rvz - inner_d.rate;
-                let slip =
-                    tx * rvx + tz * rvz + rings.inner_surface_speed + spin_rate * c.roller_radius;
-                let dissipated;
-                (load_i, ft_i, dissipated) = race_contact(c, deflection, rate, slip);
-                ring.dissipated += dissipated;
-                // Tangential force of the defect's slope (energy-consistent defects).
-                let tangential = ft_i + load_i * inner_d.slope_azimuth * inverse;
-                (fx_i, fz_i) = (load_i * nx + tangential * tx, load_i * nz + tangential * tz);
-                spin_i = load_i * inner_d.slope_spin;
-                ring.inner_torque += load_i * inner_d.slope_ring;
-            }
-        }
-
-        // Outer race contact: the outer race is centred at the origin of the roller frame and
-        // at rest in it.
-        let (dx, dz) = (px[j], pz[j]);
-        let dist = (dx * dx + dz * dz).sqrt();
-        let deflection = dist + c.roller_radius - c.outer_radius - outer_d.reduction;
-        let (mut load_o, mut ft_o, mut fx_o, mut fz_o, mut spin_o) = (0.0, 0.0, 0.0, 0.0, 0.0);
-        if deflection > 0.0 {
-            let inverse = 1.0 / dist;
-            let (nx, nz) = (dx * inverse, dz * inverse);
-            let (tx, tz) = (-nz, nx);
-            let (rvx, rvz) = (-vx[j], -vz[j]);
-            // δ̇_o = n·(ṗ − ċ_o) − dδ_d/dt
-            let rate = -(nx * rvx + nz * rvz) - outer_d.rate;
-            let slip = tx * rvx + tz * rvz - spin_rate * c.roller_radius;
-            let dissipated;
-            (load_o, ft_o, dissipated) = race_contact(c, deflection, rate, slip);
-            ring.dissipated += dissipated;
-            let tangential = ft_o + load_o * outer_d.slope_azimuth * inverse;
-            (fx_o, fz_o) = (
-                -load_o * nx + tangential * tx,
-                -load_o * nz + tangential * tz,
-            );
-            spin_o = load_o * outer_d.slope_spin;
-        }
-
-        inner_load[j] = load_i;
-        outer_load[j] = load_o;
-        fy[j] = fx_i + fx_o;
-        fz[j] = fz_i + fz_o;
-        moment[j] = -(c.roller_radius * ft_i) + c.roller_radius * ft_o + spin_i + spin_o;
-        ring.inner[0] -= fx_i;
-        ring.inner[1] -= fz_i;
-        ring.inner_torque -= c.inner_radius * ft_i;
-        ring.outer[0] -= fx_o;
-        ring.outer[1] -= fz_o;
+        ring.inner[0] -= w.inner_fy[j];
+        ring.inner[1] -= w.inner_fz[j];
+        ring.outer[0] -= w.outer_fy[j];
+        ring.outer[1] -= w.outer_fz[j];
+        ring.inner_torque += w.inner_torque[j];
+        ring.dissipated += w.power[j] + w.power[OUTER + j];
     }
     ring
 }
@@ -721,6 +1019,7 @@ fn race_contacts(
 /// contact geometry: the results do not depend on where the bearing sits. The work is done in
 /// passes over the rollers, on the arrays of [`Scratch`]; the ring loads are summed in roller
 /// order.
+#[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub(super) fn derivatives(
     c: &Constants,
@@ -753,10 +1052,10 @@ pub(super) fn derivatives(
         pz,
         vx,
         vz,
+        inverse_radius,
         inner_defect,
         outer_defect,
-        inner_load,
-        outer_load,
+        contacts,
         fy,
         fz,
         moment,
@@ -770,10 +1069,7 @@ pub(super) fn derivatives(
     let pz = &mut pz[..n];
     let vx = &mut vx[..n];
     let vz = &mut vz[..n];
-    let inner_defect = &mut inner_defect[..n];
-    let outer_defect = &mut outer_defect[..n];
-    let inner_load = &mut inner_load[..n];
-    let outer_load = &mut outer_load[..n];
+    let inverse_radius = &mut inverse_radius[..n];
     let fy = &mut fy[..n];
     let fz = &mut fz[..n];
     let moment = &mut moment[..n];
@@ -781,11 +1077,13 @@ pub(super) fn derivatives(
     let pair_fz = &mut pair_fz[..n];
 
     // Pass 1: sin θ, cos θ (from the step's cache when there is one).
-    for j in 0..n {
-        (sin[j], cos[j]) = match azimuths {
-            Some(cache) => cache.sin_cos(j, azimuth[j]),
-            None => elementary::sin_cos(azimuth[j]),
-        };
+    match azimuths {
+        Some(cache) => cache.sin_cos_all(azimuth, sin, cos),
+        None => {
+            for j in 0..n {
+                (sin[j], cos[j]) = elementary::sin_cos(azimuth[j]);
+            }
+        }
     }
     // Pass 2: roller centres and velocities relative to the outer ring, ṙ e_r + r θ̇ e_θ.
     for j in 0..n {
@@ -794,13 +1092,14 @@ pub(super) fn derivatives(
         pz[j] = r * s;
         vx[j] = rdot * co - r * thdot * s;
         vz[j] = rdot * s + r * thdot * co;
+        inverse_radius[j] = 1.0 / r;
     }
-    // Pass 3: defect terms. Without defects the arrays keep the zeros of `Scratch::new` (a
+    // Pass 3: defect terms. Without defects the rows keep the zeros of `Scratch::new` (a
     // model's defects never change, and each model has its own scratch).
     if c.defects != Defects::default() {
         for j in 0..n {
-            inner_defect[j] = inner_defect_terms(c, y, j, omega_i);
-            outer_defect[j] = outer_defect_terms(c, y, j);
+            inner_defect.set(j, inner_defect_terms(c, y, j, omega_i));
+            outer_defect.set(j, outer_defect_terms(c, y, j));
         }
     }
     // Pass 4: race contacts.
@@ -810,10 +1109,21 @@ pub(super) fn derivatives(
             inner: [yr - yo, zr - zo, vyr - vyo, vzr - vzo],
             inner_surface_speed,
         },
-        [px, pz, vx, vz],
-        spin_rate,
+        &RollerRows {
+            radius,
+            radial_rate,
+            orbital_rate,
+            spin_rate,
+            sin,
+            cos,
+            inverse_radius,
+            px,
+            pz,
+            vx,
+            vz,
+        },
         [inner_defect, outer_defect],
-        [inner_load, outer_load],
+        contacts,
         [fy, fz, moment],
     );
     // Pass 5: roller–roller contact between neighbours j and j + 1 (cyclic).
@@ -910,14 +1220,14 @@ pub(super) fn derivatives(
         d_radius[j] = rdot;
         d_radial_rate[j] = r * thdot * thdot + f_r * inverse_mass - g_r;
         d_azimuth[j] = thdot;
-        d_orbital_rate[j] = (f_t * inverse_mass - g_t - 2.0 * rdot * thdot) / r;
+        d_orbital_rate[j] = (f_t * inverse_mass - g_t - 2.0 * rdot * thdot) * inverse_radius[j];
         d_spin[j] = spin_rate[j];
         d_spin_rate[j] = moment[j] * inverse_inertia;
     }
 
     if let Some(p) = probe {
-        p.inner_load[..n].copy_from_slice(inner_load);
-        p.outer_load[..n].copy_from_slice(outer_load);
+        p.inner_load[..n].copy_from_slice(&contacts.load[..n]);
+        p.outer_load[..n].copy_from_slice(&contacts.load[OUTER..OUTER + n]);
         p.wheel_rail_force = wheel_rail;
         p.wheel_rail_bracket = bracket;
         p.support_force = support;
@@ -1062,6 +1372,7 @@ impl Model {
     /// non-finite or physically impossible state the state and inputs at the start of the step
     /// are restored and `ModelError::Diverged` returned, with `time` the offset into the step
     /// where it was detected.
+    #[inline(always)]
     pub fn advance_with(
         &mut self,
         step: f64,
@@ -1124,6 +1435,7 @@ impl Model {
     }
 
     /// One RK4 substep of `h` with the inputs `stage` at its start, middle and end.
+    #[inline(always)]
     fn substep(&mut self, h: f64, stage: &[Inputs; 3]) {
         let Model {
             constants,
@@ -1136,23 +1448,14 @@ impl Model {
         } = self;
         let n = constants.layout.n;
         azimuths.refresh(&state[constants.layout.azimuth(0)..constants.layout.azimuth(0) + n]);
-        rk4_step(state, h, work, |time, y, dy| {
-            let inputs = match time {
-                StageTime::Start => &stage[0],
-                StageTime::Middle => &stage[1],
-                StageTime::End => &stage[2],
-            };
-            derivatives(
-                constants,
-                inputs,
-                *reference_z,
-                y,
-                dy,
-                Some(azimuths),
-                scratch,
-                None,
-            )
-        });
+        let rhs = SubstepRhs {
+            constants,
+            stage,
+            reference_z: *reference_z,
+            azimuths,
+            scratch,
+        };
+        rk4_step(state, h, work, rhs);
         self.rhs_evaluations += 4;
         let (_, bracket) = self
             .constants
@@ -1411,6 +1714,13 @@ mod tests {
 
     /// The cached sine and cosine agree with libm to 2 ulp wherever a stage angle can fall, and
     /// depend only on the angle at the step's start, not on what the cache held before.
+    /// (sin θ, cos θ) of roller 0 at `theta` through [`AzimuthCache::sin_cos_all`].
+    fn one(cache: &AzimuthCache, theta: f64) -> (f64, f64) {
+        let (mut s, mut c) = ([0.0], [0.0]);
+        cache.sin_cos_all(&[theta], &mut s, &mut c);
+        (s[0], c[0])
+    }
+
     #[test]
     fn azimuth_cache_is_exact_and_history_free() {
         let mut worst = 0.0f64;
@@ -1421,10 +1731,10 @@ mod tests {
             seasoned.refresh(&[start]);
             let mut fresh = AzimuthCache::new();
             fresh.refresh(&[start]);
-            let (s, c) = seasoned.sin_cos(0, stage);
+            let (s, c) = one(&seasoned, stage);
             assert_eq!(
                 (s, c),
-                fresh.sin_cos(0, stage),
+                one(&fresh, stage),
                 "history changed the result at {start}"
             );
             let (s_ref, c_ref) = stage.sin_cos();
@@ -1437,6 +1747,6 @@ mod tests {
         // Far from the anchor the direct sin_cos is used.
         let mut cache = AzimuthCache::new();
         cache.refresh(&[1.0]);
-        assert_eq!(cache.sin_cos(0, 1.1), 1.1f64.sin_cos());
+        assert_eq!(one(&cache, 1.1), 1.1f64.sin_cos());
     }
 }

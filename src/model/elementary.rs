@@ -95,6 +95,39 @@ fn series(coefficients: &[f64], z: f64) -> f64 {
     p * z
 }
 
+/// 1.5 · 2^52: adding it to a double of magnitude below 2^51 rounds it to an integer (to
+/// nearest, ties to even), which then sits in the low bits of the sum.
+pub const ROUNDING_SHIFT: f64 = 6_755_399_441_055_744.0;
+
+/// The integer nearest to x (ties to even) for |x| < 2^51, as a double: two additions, no
+/// branch and no call, so a loop over it vectorizes on every instruction set (`f64::round`
+/// is a library call on the x86-64 baseline, which lacks SSE4.1's `roundpd`).
+#[inline(always)]
+pub fn nearest_integer(x: f64) -> f64 {
+    (x + ROUNDING_SHIFT) - ROUNDING_SHIFT
+}
+
+/// 2π in two parts: the high part has its low 21 mantissa bits zero, so k · high is exact for
+/// |k| < 2^21; the low part carries the rest of 2π (2π − TAU = 2.449e-16) as well.
+const TAU_HI: f64 = f64::from_bits(std::f64::consts::TAU.to_bits() & !((1 << 21) - 1));
+const TAU_LO: f64 = (std::f64::consts::TAU - TAU_HI) + 2.449_293_598_294_706_4e-16;
+
+/// x reduced to [0, 2π): x − 2π ⌊x/2π⌋, the remainder of the wrapped angles of the defects
+/// (Eq. 18). Branch-free (one rounding by [`nearest_integer`], 2π in two parts, two selects)
+/// and within 2e-16 · (1 + |x|/2π) rad of the exact remainder for |x| < 2^21 · 2π = 1.3e7 rad
+/// (a roller's unwrapped azimuth reaches that after about two days at 300 km/h); `rem_euclid`
+/// (a `fmod` call, exact, about 40 instructions) is not needed for a profile that is zero at
+/// both edges of its zone.
+#[inline(always)]
+pub fn wrap_angle(x: f64) -> f64 {
+    const TAU: f64 = std::f64::consts::TAU;
+    // ⌊x/2π⌋ or one off at the boundary, corrected below.
+    let k = nearest_integer(x * (1.0 / TAU) - 0.5);
+    let r = (x - k * TAU_HI) - k * TAU_LO;
+    let r = if r < 0.0 { r + TAU } else { r };
+    if r >= TAU { r - TAU } else { r }
+}
+
 /// x − k π/2 as hi + lo, for k = round(x 2/π): exact products and sums, so the reduced
 /// argument is accurate to about 2^-106 |x| + 2^-159 k (see the module documentation).
 #[inline]
@@ -301,6 +334,29 @@ pub fn pow(x: f64, y: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The branch-free angle wrap lies in [0, 2π) and within 2e-16 (1 + |x|/2π) of the exact
+    /// remainder (`rem_euclid` of TAU plus the multiple of 2π − TAU it drops).
+    #[test]
+    fn wrap_angle_is_the_remainder() {
+        use std::f64::consts::TAU;
+        let mut worst = 0.0f64;
+        for k in -200_000i64..200_000 {
+            let x = k as f64 * 0.0031 + 1e-7 * (k % 13) as f64;
+            let w = wrap_angle(x);
+            assert!((0.0..TAU).contains(&w), "{x} -> {w}");
+            // x mod 2π exactly, to ≈1e-18 here: TAU's remainder less the dropped 2.449e-16 per turn.
+            let turns = (x / TAU).floor();
+            let exact = x.rem_euclid(TAU) - turns * 2.449_293_598_294_706_4e-16;
+            let d = (w - exact).abs().min(TAU - (w - exact).abs());
+            worst = worst.max(d / (1.0 + x.abs() / TAU));
+        }
+        assert!(worst <= 2e-16, "wrap_angle off by {worst:e} per turn");
+        for x in [0.0, -0.0, TAU, -TAU, 1e-300, -1e-300, 1e6] {
+            let w = wrap_angle(x);
+            assert!((0.0..TAU).contains(&w), "{x} -> {w}");
+        }
+    }
 
     /// Distance in units in the last place (ulp of the reference).
     fn ulps(a: f64, reference: f64) -> f64 {

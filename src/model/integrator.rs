@@ -31,13 +31,28 @@ pub enum StageTime {
     End,
 }
 
+/// A right-hand side ẏ = f(t, y): `evaluate(time, y, dy)` writes the derivative of `y` at the
+/// stage time `time` into `dy`. Closures are right-hand sides; the model's is a struct whose
+/// `#[inline(always)]` method inlines into each instruction-set copy of the step
+/// (`fmi2::dispatch_unsafe`), where a closure's body, called from four places, was compiled
+/// once, for the baseline, and called from the copies.
+pub trait RightHandSide {
+    fn evaluate(&mut self, time: StageTime, y: &[f64], dy: &mut [f64]);
+}
+
+impl<F: FnMut(StageTime, &[f64], &mut [f64])> RightHandSide for F {
+    #[inline(always)]
+    fn evaluate(&mut self, time: StageTime, y: &[f64], dy: &mut [f64]) {
+        self(time, y, dy)
+    }
+}
+
 /// One classical RK4 step of size `h` for ẏ = f(t, y), in place:
-/// y ← y + h/6 (k1 + 2 k2 + 2 k3 + k4). `f(time, y, dy)` writes the derivative of `y` at the
-/// stage time `time` into `dy`.
-pub fn rk4_step<F>(y: &mut [f64], h: f64, work: &mut Rk4Workspace, mut f: F)
-where
-    F: FnMut(StageTime, &[f64], &mut [f64]),
-{
+/// y ← y + h/6 (k1 + 2 k2 + 2 k3 + k4). The four stages run in a loop with one call of `f`, so
+/// that an inlined right-hand side appears once in the code, not four times; the arithmetic is
+/// the same, operation for operation.
+#[inline(always)]
+pub fn rk4_step<F: RightHandSide>(y: &mut [f64], h: f64, work: &mut Rk4Workspace, mut f: F) {
     let Rk4Workspace {
         k1,
         k2,
@@ -45,19 +60,25 @@ where
         k4,
         stage,
     } = work;
-    f(StageTime::Start, y, k1);
-    for ((s, &y), &k) in stage.iter_mut().zip(y.iter()).zip(k1.iter()) {
-        *s = y + 0.5 * h * k;
+    for k in 0..4 {
+        let (time, slope) = match k {
+            0 => (StageTime::Start, &mut *k1),
+            1 => (StageTime::Middle, &mut *k2),
+            2 => (StageTime::Middle, &mut *k3),
+            _ => (StageTime::End, &mut *k4),
+        };
+        f.evaluate(time, if k == 0 { y } else { stage }, slope);
+        // The next stage's state: y + h/2 k1, y + h/2 k2, y + h k3.
+        let (factor, previous) = match k {
+            0 => (0.5 * h, &*k1),
+            1 => (0.5 * h, &*k2),
+            2 => (h, &*k3),
+            _ => break,
+        };
+        for ((s, &y), &slope) in stage.iter_mut().zip(y.iter()).zip(previous.iter()) {
+            *s = y + factor * slope;
+        }
     }
-    f(StageTime::Middle, stage, k2);
-    for ((s, &y), &k) in stage.iter_mut().zip(y.iter()).zip(k2.iter()) {
-        *s = y + 0.5 * h * k;
-    }
-    f(StageTime::Middle, stage, k3);
-    for ((s, &y), &k) in stage.iter_mut().zip(y.iter()).zip(k3.iter()) {
-        *s = y + h * k;
-    }
-    f(StageTime::End, stage, k4);
     let sixth = h / 6.0;
     let slopes = k1.iter().zip(k2.iter()).zip(k3.iter()).zip(k4.iter());
     for (y, (((&k1, &k2), &k3), &k4)) in y.iter_mut().zip(slopes) {
@@ -102,7 +123,7 @@ mod tests {
             let mut work = Rk4Workspace::new(2);
             let steps = (1.0 / h).round() as usize;
             for _ in 0..steps {
-                rk4_step(&mut y, h, &mut work, |_, y, dy| {
+                rk4_step(&mut y, h, &mut work, |_, y: &[f64], dy: &mut [f64]| {
                     dy[0] = y[1];
                     dy[1] = -y[0];
                 });

@@ -154,15 +154,20 @@ mod tests {
             let settle = (0.02 / h) as usize;
             let measure = (10.0 / f / h).round() as usize;
             for i in 0..settle + measure {
-                rk4_step(&mut y, h, &mut work, |stage, state, d| {
-                    let offset = match stage {
-                        crate::model::integrator::StageTime::Start => 0.0,
-                        crate::model::integrator::StageTime::Middle => 0.5 * h,
-                        crate::model::integrator::StageTime::End => h,
-                    };
-                    let a = (w * (t + offset)).sin();
-                    chain.derivatives([a, 0.0], state, d);
-                });
+                rk4_step(
+                    &mut y,
+                    h,
+                    &mut work,
+                    |stage, state: &[f64], d: &mut [f64]| {
+                        let offset = match stage {
+                            crate::model::integrator::StageTime::Start => 0.0,
+                            crate::model::integrator::StageTime::Middle => 0.5 * h,
+                            crate::model::integrator::StageTime::End => h,
+                        };
+                        let a = (w * (t + offset)).sin();
+                        chain.derivatives([a, 0.0], state, d);
+                    },
+                );
                 t = (i + 1) as f64 * h;
                 if i >= settle {
                     let s = SensorChain::output(&y)[0];
