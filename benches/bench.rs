@@ -908,7 +908,8 @@ fn abi_loop(fmu: &mut Fmu, vrs: &[u32; 3], step: f64, count: usize) -> [f64; 3] 
 fn direct_loop(m: &mut Model, step: f64, count: usize) -> [f64; 3] {
     let mut sink = [0.0; 3];
     for _ in 0..count {
-        m.advance(step).expect("no divergence");
+        // The FMU's path, as fmi2DoStep takes it.
+        advance(Isa::of_process().0, m, step, &InputDerivatives::default()).expect("no divergence");
         let o = m.outputs();
         sink = [
             o.outer_ring.acceleration[1],
