@@ -561,63 +561,59 @@ impl DefectRows {
 /// instruction set has; every lane does the same operations in the same order, so the result
 /// does not depend on the width (fmi2::dispatch_unsafe).
 pub(super) const LANES: usize = 8;
-/// Room for the loaded race contacts of all rollers (inner and outer), padded to whole chunks.
+/// Room for the race contacts of all rollers (inner and outer), padded to whole chunks.
 const CONTACTS: usize = 2 * MAX_ROLLERS + LANES;
-/// Index of the outer contact of roller 0 in the per-contact arrays (inner contact j at j).
-const OUTER: usize = MAX_ROLLERS;
+const _: () = assert!(
+    MAX_ROLLERS.is_multiple_of(LANES),
+    "the per-roller arrays hold whole chunks"
+);
 
-/// The race contacts of one evaluation (pass 4 of [`derivatives`]), per contact: inner contact
-/// of roller j at index j, outer at [`OUTER`] + j; and the dense list of the loaded ones.
+/// The race contacts of one evaluation (pass 4 of [`derivatives`]), per contact: the inner
+/// contact of roller j at index j, the outer one at N + j, so that the 2N contacts fill whole
+/// chunks but the last.
 #[derive(Debug, Clone)]
 struct ContactRows {
-    deflection: [f64; 2 * MAX_ROLLERS],
-    rate: [f64; 2 * MAX_ROLLERS],
-    slip: [f64; 2 * MAX_ROLLERS],
-    load: [f64; 2 * MAX_ROLLERS],
-    traction: [f64; 2 * MAX_ROLLERS],
-    power: [f64; 2 * MAX_ROLLERS],
+    /// (δ, δ̇, v_s) in, (N, F_t, dissipated power) out.
+    input: [[f64; CONTACTS]; 3],
+    output: [[f64; CONTACTS]; 3],
     /// Unit normal of the inner contact (from the inner-ring centre to the roller's) and the
     /// inverse distance of the centres.
     inner_nx: [f64; MAX_ROLLERS],
     inner_nz: [f64; MAX_ROLLERS],
     inner_inverse: [f64; MAX_ROLLERS],
-    /// Forces of roller j on the inner and the outer ring, and its torque on the inner ring.
-    inner_fy: [f64; MAX_ROLLERS],
-    inner_fz: [f64; MAX_ROLLERS],
-    outer_fy: [f64; MAX_ROLLERS],
-    outer_fz: [f64; MAX_ROLLERS],
-    inner_torque: [f64; MAX_ROLLERS],
-    /// The loaded contacts: their indices and, densely, (δ, δ̇, v_s) in and (N, F_t, power)
-    /// out, padded to whole chunks with a harmless contact.
-    loaded: [usize; CONTACTS],
-    dense_in: [[f64; CONTACTS]; 3],
-    dense_out: [[f64; CONTACTS]; 3],
+    /// Per roller j, for the ring sums: its forces on the inner and the outer ring, its torque
+    /// on the inner ring and the power its two contacts dissipate. Zero past N (never
+    /// written), so that the sums can run over whole chunks.
+    ring_terms: [[f64; MAX_ROLLERS]; 6],
 }
 
 impl ContactRows {
     fn new() -> Self {
         let z = [0.0; MAX_ROLLERS];
-        let zz = [0.0; 2 * MAX_ROLLERS];
         ContactRows {
-            deflection: zz,
-            rate: zz,
-            slip: zz,
-            load: zz,
-            traction: zz,
-            power: zz,
+            input: [[0.0; CONTACTS]; 3],
+            output: [[0.0; CONTACTS]; 3],
             inner_nx: z,
             inner_nz: z,
             inner_inverse: z,
-            inner_fy: z,
-            inner_fz: z,
-            outer_fy: z,
-            outer_fz: z,
-            inner_torque: z,
-            loaded: [0; CONTACTS],
-            dense_in: [[0.0; CONTACTS]; 3],
-            dense_out: [[0.0; CONTACTS]; 3],
+            ring_terms: [z; 6],
         }
     }
+}
+
+/// Σ_j row[j] over whole chunks in a fixed order, the same on every instruction set: lane l
+/// sums rows l, l + 8, l + 16, …; then the eight lane sums pairwise. The rows past N are zero.
+#[inline(always)]
+fn chunked_sum(row: &[f64; MAX_ROLLERS], n: usize) -> f64 {
+    let mut lanes = [0.0; LANES];
+    for k in 0..n.div_ceil(LANES) {
+        let chunk = chunk(row, k * LANES);
+        for l in 0..LANES {
+            lanes[l] += chunk[l];
+        }
+    }
+    let [a, b, c, d, e, f, g, h] = lanes;
+    ((a + b) + (c + d)) + ((e + f) + (g + h))
 }
 
 /// Per-roller working arrays of one right-hand-side evaluation, one array per quantity. The
@@ -697,17 +693,17 @@ fn race_contact_chunk<const RATIO: bool, const TRACTION: bool>(
     }
 }
 
-/// The contact laws of the `count` loaded contacts of `dense_in` into `dense_out`, chunk by
-/// chunk (the lanes past `count` hold a harmless contact and are ignored).
+/// The contact laws of the first `count` contacts of `input` into `output`, chunk by chunk
+/// (the lanes past `count` are computed from whatever they hold, and ignored).
 #[inline(always)]
 fn race_contact_laws<const RATIO: bool, const TRACTION: bool>(
     c: &Constants,
     count: usize,
-    dense_in: &[[f64; CONTACTS]; 3],
-    dense_out: &mut [[f64; CONTACTS]; 3],
+    input: &[[f64; CONTACTS]; 3],
+    output: &mut [[f64; CONTACTS]; 3],
 ) {
-    let [d, r, s] = dense_in;
-    let [load, traction, power] = dense_out;
+    let [d, r, s] = input;
+    let [load, traction, power] = output;
     for k in 0..count.div_ceil(LANES) {
         let at = k * LANES;
         race_contact_chunk::<RATIO, TRACTION>(
@@ -772,13 +768,122 @@ struct RingKinematics {
     inner_surface_speed: f64,
 }
 
-/// Forces of all rollers on the rings, summed in roller order, the torque about +X on the
+/// Forces of all rollers on the rings, summed lane by lane in a fixed order, the torque about +X on the
 /// inner ring [N, N·m], and the power the race contacts dissipate [W].
 struct RingLoads {
     inner: [f64; 2],
     outer: [f64; 2],
     inner_torque: f64,
     dissipated: f64,
+}
+
+/// Step 1 of [`race_contacts`] for rollers 0..N, on slices the compiler knows to be disjoint
+/// (each its own argument), so that the loop vectorizes without run-time overlap checks.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn contact_geometry(
+    (rings, rb, ri, ro): (&RingKinematics, f64, f64, f64),
+    px: &[f64],
+    pz: &[f64],
+    vx: &[f64],
+    vz: &[f64],
+    spin_rate: &[f64],
+    radius: &[f64],
+    radial_rate: &[f64],
+    orbital_rate: &[f64],
+    inner_reduction: &[f64],
+    inner_rate: &[f64],
+    outer_reduction: &[f64],
+    outer_rate: &[f64],
+    deflection: &mut [f64],
+    rate: &mut [f64],
+    slip: &mut [f64],
+    outer_deflection: &mut [f64],
+    outer_rate_out: &mut [f64],
+    outer_slip: &mut [f64],
+    nx_out: &mut [f64],
+    nz_out: &mut [f64],
+    inverse_out: &mut [f64],
+) {
+    let [yr, zr, vyr, vzr] = rings.inner;
+    let n = px.len();
+    for j in 0..n {
+        let (dx, dz) = (px[j] - yr, pz[j] - zr);
+        let dist = (dx * dx + dz * dz).sqrt();
+        let inverse = 1.0 / dist;
+        let (nx, nz) = (dx * inverse, dz * inverse);
+        let (rvx, rvz) = (vyr - vx[j], vzr - vz[j]);
+        deflection[j] = ri + rb - dist - inner_reduction[j];
+        // δ̇_i = −n·(ṗ − ċ_r) − dδ_d/dt; v_s = t·(ċ_r − ṗ) + ω_i R_i + ω_b r_b, t = (−n_z, n_y)
+        rate[j] = nx * rvx + nz * rvz - inner_rate[j];
+        slip[j] = -nz * rvx + nx * rvz + rings.inner_surface_speed + spin_rate[j] * rb;
+        nx_out[j] = nx;
+        nz_out[j] = nz;
+        inverse_out[j] = inverse;
+        outer_deflection[j] = radius[j] + rb - ro - outer_reduction[j];
+        outer_rate_out[j] = radial_rate[j] - outer_rate[j];
+        outer_slip[j] = -(radius[j] * orbital_rate[j]) - spin_rate[j] * rb;
+    }
+}
+
+/// Step 3 of [`race_contacts`] for rollers 0..N (each slice its own argument, as in
+/// [`contact_geometry`]).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn contact_forces(
+    (rb, ri): (f64, f64),
+    load: &[f64],
+    ft: &[f64],
+    power: &[f64],
+    outer_load: &[f64],
+    outer_ft: &[f64],
+    outer_power: &[f64],
+    nx: &[f64],
+    nz: &[f64],
+    inverse: &[f64],
+    sin: &[f64],
+    cos: &[f64],
+    inverse_radius: &[f64],
+    inner_slope: &[f64],
+    inner_ring_slope: &[f64],
+    inner_spin_slope: &[f64],
+    outer_slope: &[f64],
+    outer_spin_slope: &[f64],
+    fy: &mut [f64],
+    fz: &mut [f64],
+    moment: &mut [f64],
+    inner_fy: &mut [f64],
+    inner_fz: &mut [f64],
+    outer_fy: &mut [f64],
+    outer_fz: &mut [f64],
+    inner_torque: &mut [f64],
+    dissipated: &mut [f64],
+) {
+    let n = load.len();
+    for j in 0..n {
+        // Inner contact: N along +n on the roller, the traction and the tangential force of
+        // a defect's slope (energy-consistent defects) along t = (−n_z, n_y).
+        let (load_i, ft_i) = (load[j], ft[j]);
+        let tangential = ft_i + load_i * inner_slope[j] * inverse[j];
+        let fy_i = load_i * nx[j] - tangential * nz[j];
+        let fz_i = load_i * nz[j] + tangential * nx[j];
+        // Outer contact: N along −e_r, the tangential force along e_θ.
+        let (load_o, ft_o) = (outer_load[j], outer_ft[j]);
+        let tangential = ft_o + load_o * outer_slope[j] * inverse_radius[j];
+        let fy_o = -load_o * cos[j] - tangential * sin[j];
+        let fz_o = -load_o * sin[j] + tangential * cos[j];
+        fy[j] = fy_i + fy_o;
+        fz[j] = fz_i + fz_o;
+        moment[j] =
+            -(rb * ft_i) + rb * ft_o + load_i * inner_spin_slope[j] + load_o * outer_spin_slope[j];
+        // The rings get the opposite forces.
+        inner_fy[j] = -fy_i;
+        inner_fz[j] = -fz_i;
+        outer_fy[j] = -fy_o;
+        outer_fz[j] = -fz_o;
+        inner_torque[j] = load_i * inner_ring_slope[j] - ri * ft_i;
+        dissipated[j] = power[j] + outer_power[j];
+    }
 }
 
 /// The rollers' kinematics a race-contact pass reads: polar state (r, ṙ, θ̇, ω_b), e_r =
@@ -802,16 +907,17 @@ struct RollerRows<'a> {
 /// outer-ring centre (the roller frame of docs/model.md §8), so the outer race is centred at the
 /// origin and at rest, and `rings.inner` is c_r − c_o and ċ_r − ċ_o.
 ///
-/// In five steps, none of which branches per contact except the last, scalar one:
+/// In four steps, none of which branches per contact:
 /// 1. geometry of both contacts of every roller (a loop over rollers that vectorizes): the
 ///    inner contact from the distance of the centres; the outer one in the frame's own polar
 ///    coordinates, δ_o = r + r_b − R_o − δ_d, δ̇_o = ṙ − δ̇_d, v_s = −r θ̇ − ω_b r_b (the
 ///    outer-ring centre is the frame's origin, so n = e_r and ṗ·e_r = ṙ, ṗ·e_θ = r θ̇ exactly);
-/// 2. the loaded contacts (δ > 0) gathered into a dense list, inner and outer alike;
-/// 3. the contact laws over that list in chunks of [`LANES`] (δ^(10/9), damping, traction and
-///    its exponential: most of the cost, and only for the contacts that carry load);
-/// 4. the loads scattered back, and the forces and moments of every roller (vectorizes);
-/// 5. the ring sums, in roller order.
+/// 2. the contact laws of all 2N contacts in chunks of [`LANES`] (δ^(10/9), damping, traction
+///    and its exponential: most of the cost); an unloaded contact gives zeros. Gathering the
+///    loaded ones first cost more than it saved (most contacts of Table 1's bearing, pressed
+///    by its interference fit, carry load);
+/// 3. the forces and moments of every roller (vectorizes);
+/// 4. the ring sums, lane by lane in a fixed order ([`chunked_sum`]).
 #[inline(always)]
 fn race_contacts(
     c: &Constants,
@@ -821,121 +927,94 @@ fn race_contacts(
     work: &mut ContactRows,
     [fy, fz, moment]: [&mut [f64]; 3],
 ) -> RingLoads {
-    let [yr, zr, vyr, vzr] = rings.inner;
     let n = rollers.px.len();
     let (rb, ri, ro) = (c.roller_radius, c.inner_radius, c.outer_radius);
     let w = work;
 
     // 1. Geometry.
     {
-        let (px, pz, vx, vz) = (
-            &rollers.px[..n],
-            &rollers.pz[..n],
-            &rollers.vx[..n],
-            &rollers.vz[..n],
-        );
+        let (px, pz) = (&rollers.px[..n], &rollers.pz[..n]);
+        let (vx, vz) = (&rollers.vx[..n], &rollers.vz[..n]);
         let spin_rate = &rollers.spin_rate[..n];
         let (radius, radial_rate) = (&rollers.radius[..n], &rollers.radial_rate[..n]);
         let orbital_rate = &rollers.orbital_rate[..n];
         let (inner_reduction, inner_rate) = (&inner_defect.reduction[..n], &inner_defect.rate[..n]);
         let (outer_reduction, outer_rate) = (&outer_defect.reduction[..n], &outer_defect.rate[..n]);
-        let (deflection, rest) = w.deflection.split_at_mut(OUTER);
-        let (deflection, outer_deflection) = (&mut deflection[..n], &mut rest[..n]);
-        let (rate, rest) = w.rate.split_at_mut(OUTER);
-        let (rate, outer_rate_out) = (&mut rate[..n], &mut rest[..n]);
-        let (slip, rest) = w.slip.split_at_mut(OUTER);
-        let (slip, outer_slip) = (&mut slip[..n], &mut rest[..n]);
+        let [deflection, rate, slip] = &mut w.input;
+        let (deflection, outer_deflection) = deflection[..2 * n].split_at_mut(n);
+        let (rate, outer_rate_out) = rate[..2 * n].split_at_mut(n);
+        let (slip, outer_slip) = slip[..2 * n].split_at_mut(n);
         let (nx_out, nz_out, inverse_out) = (
             &mut w.inner_nx[..n],
             &mut w.inner_nz[..n],
             &mut w.inner_inverse[..n],
         );
-        for j in 0..n {
-            let (dx, dz) = (px[j] - yr, pz[j] - zr);
-            let dist = (dx * dx + dz * dz).sqrt();
-            let inverse = 1.0 / dist;
-            let (nx, nz) = (dx * inverse, dz * inverse);
-            let (rvx, rvz) = (vyr - vx[j], vzr - vz[j]);
-            deflection[j] = ri + rb - dist - inner_reduction[j];
-            // δ̇_i = −n·(ṗ − ċ_r) − dδ_d/dt; v_s = t·(ċ_r − ṗ) + ω_i R_i + ω_b r_b, t = (−n_z, n_y)
-            rate[j] = nx * rvx + nz * rvz - inner_rate[j];
-            slip[j] = -nz * rvx + nx * rvz + rings.inner_surface_speed + spin_rate[j] * rb;
-            nx_out[j] = nx;
-            nz_out[j] = nz;
-            inverse_out[j] = inverse;
-            outer_deflection[j] = radius[j] + rb - ro - outer_reduction[j];
-            outer_rate_out[j] = radial_rate[j] - outer_rate[j];
-            outer_slip[j] = -(radius[j] * orbital_rate[j]) - spin_rate[j] * rb;
-        }
+        contact_geometry(
+            (rings, rb, ri, ro),
+            px,
+            pz,
+            vx,
+            vz,
+            spin_rate,
+            radius,
+            radial_rate,
+            orbital_rate,
+            inner_reduction,
+            inner_rate,
+            outer_reduction,
+            outer_rate,
+            deflection,
+            rate,
+            slip,
+            outer_deflection,
+            outer_rate_out,
+            outer_slip,
+            nx_out,
+            nz_out,
+            inverse_out,
+        );
     }
 
-    // 2. The loaded contacts, densely (branch-free: every index is written, the count moves
-    // only past a loaded one).
-    let mut count = 0;
-    for side in [0, OUTER] {
-        for k in side..side + n {
-            w.loaded[count] = k;
-            count += usize::from(w.deflection[k] > 0.0);
-        }
-    }
-    {
-        let [d, r, s] = &mut w.dense_in;
-        for i in 0..count {
-            let k = w.loaded[i];
-            (d[i], r[i], s[i]) = (w.deflection[k], w.rate[k], w.slip[k]);
-        }
-        // The rest of the last chunk: 1 µm, at rest (any finite contact would do).
-        for i in count..count.next_multiple_of(LANES) {
-            (d[i], r[i], s[i]) = (1e-6, 0.0, 0.0);
-        }
-    }
-
-    // 3. The contact laws.
+    // 2. The contact laws of all 2N contacts.
+    let count = 2 * n;
     match (c.contact.damping, c.traction) {
         (ContactDamping::Constant(_), true) => {
-            race_contact_laws::<false, true>(c, count, &w.dense_in, &mut w.dense_out)
+            race_contact_laws::<false, true>(c, count, &w.input, &mut w.output)
         }
         (ContactDamping::Constant(_), false) => {
-            race_contact_laws::<false, false>(c, count, &w.dense_in, &mut w.dense_out)
+            race_contact_laws::<false, false>(c, count, &w.input, &mut w.output)
         }
         (ContactDamping::Ratio(_), true) => {
-            race_contact_laws::<true, true>(c, count, &w.dense_in, &mut w.dense_out)
+            race_contact_laws::<true, true>(c, count, &w.input, &mut w.output)
         }
         (ContactDamping::Ratio(_), false) => {
-            race_contact_laws::<true, false>(c, count, &w.dense_in, &mut w.dense_out)
+            race_contact_laws::<true, false>(c, count, &w.input, &mut w.output)
         }
     }
 
-    // 4. Loads back to their contacts, then the forces.
-    for row in [&mut w.load, &mut w.traction, &mut w.power] {
-        row[..n].fill(0.0);
-        row[OUTER..OUTER + n].fill(0.0);
-    }
+    // 3. The forces and moments.
     {
-        let [load, traction, power] = &w.dense_out;
-        for i in 0..count {
-            let k = w.loaded[i];
-            (w.load[k], w.traction[k], w.power[k]) = (load[i], traction[i], power[i]);
-        }
-    }
-    {
-        let (load, outer_load) = w.load.split_at(OUTER);
-        let (load, outer_load) = (&load[..n], &outer_load[..n]);
-        let (ft, outer_ft) = w.traction.split_at(OUTER);
-        let (ft, outer_ft) = (&ft[..n], &outer_ft[..n]);
+        let [load, ft, power] = &w.output;
+        let (load, outer_load) = load[..2 * n].split_at(n);
+        let (ft, outer_ft) = ft[..2 * n].split_at(n);
+        let (power, outer_power) = power[..2 * n].split_at(n);
         let (nx, nz, inverse) = (&w.inner_nx[..n], &w.inner_nz[..n], &w.inner_inverse[..n]);
         let (sin, cos, inverse_radius) = (
             &rollers.sin[..n],
             &rollers.cos[..n],
             &rollers.inverse_radius[..n],
         );
-        let (inner_fy, inner_fz, outer_fy, outer_fz, inner_torque) = (
-            &mut w.inner_fy[..n],
-            &mut w.inner_fz[..n],
-            &mut w.outer_fy[..n],
-            &mut w.outer_fz[..n],
-            &mut w.inner_torque[..n],
-        );
+        let [
+            inner_fy,
+            inner_fz,
+            outer_fy,
+            outer_fz,
+            inner_torque,
+            dissipated,
+        ] = &mut w.ring_terms;
+        let (inner_fy, inner_fz) = (&mut inner_fy[..n], &mut inner_fz[..n]);
+        let (outer_fy, outer_fz) = (&mut outer_fy[..n], &mut outer_fz[..n]);
+        let (inner_torque, dissipated) = (&mut inner_torque[..n], &mut dissipated[..n]);
         let (fy, fz, moment) = (&mut fy[..n], &mut fz[..n], &mut moment[..n]);
         let (inner_slope, inner_ring_slope, inner_spin_slope) = (
             &inner_defect.slope_azimuth[..n],
@@ -946,48 +1025,159 @@ fn race_contacts(
             &outer_defect.slope_azimuth[..n],
             &outer_defect.slope_spin[..n],
         );
-        for j in 0..n {
-            // Inner contact: N along +n on the roller, the traction and the tangential force of
-            // a defect's slope (energy-consistent defects) along t = (−n_z, n_y).
-            let (load_i, ft_i) = (load[j], ft[j]);
-            let tangential = ft_i + load_i * inner_slope[j] * inverse[j];
-            let fy_i = load_i * nx[j] - tangential * nz[j];
-            let fz_i = load_i * nz[j] + tangential * nx[j];
-            // Outer contact: N along −e_r, the tangential force along e_θ.
-            let (load_o, ft_o) = (outer_load[j], outer_ft[j]);
-            let tangential = ft_o + load_o * outer_slope[j] * inverse_radius[j];
-            let fy_o = -load_o * cos[j] - tangential * sin[j];
-            let fz_o = -load_o * sin[j] + tangential * cos[j];
-            fy[j] = fy_i + fy_o;
-            fz[j] = fz_i + fz_o;
-            moment[j] = -(rb * ft_i)
-                + rb * ft_o
-                + load_i * inner_spin_slope[j]
-                + load_o * outer_spin_slope[j];
-            inner_fy[j] = fy_i;
-            inner_fz[j] = fz_i;
-            outer_fy[j] = fy_o;
-            outer_fz[j] = fz_o;
-            inner_torque[j] = load_i * inner_ring_slope[j] - ri * ft_i;
-        }
+        contact_forces(
+            (rb, ri),
+            load,
+            ft,
+            power,
+            outer_load,
+            outer_ft,
+            outer_power,
+            nx,
+            nz,
+            inverse,
+            sin,
+            cos,
+            inverse_radius,
+            inner_slope,
+            inner_ring_slope,
+            inner_spin_slope,
+            outer_slope,
+            outer_spin_slope,
+            fy,
+            fz,
+            moment,
+            inner_fy,
+            inner_fz,
+            outer_fy,
+            outer_fz,
+            inner_torque,
+            dissipated,
+        );
     }
 
-    // 5. The rings, in roller order.
-    let mut ring = RingLoads {
-        inner: [0.0; 2],
-        outer: [0.0; 2],
-        inner_torque: 0.0,
-        dissipated: 0.0,
-    };
-    for j in 0..n {
-        ring.inner[0] -= w.inner_fy[j];
-        ring.inner[1] -= w.inner_fz[j];
-        ring.outer[0] -= w.outer_fy[j];
-        ring.outer[1] -= w.outer_fz[j];
-        ring.inner_torque += w.inner_torque[j];
-        ring.dissipated += w.power[j] + w.power[OUTER + j];
+    // 4. The rings.
+    let [
+        inner_fy,
+        inner_fz,
+        outer_fy,
+        outer_fz,
+        inner_torque,
+        dissipated,
+    ] = &w.ring_terms;
+    RingLoads {
+        inner: [chunked_sum(inner_fy, n), chunked_sum(inner_fz, n)],
+        outer: [chunked_sum(outer_fy, n), chunked_sum(outer_fz, n)],
+        inner_torque: chunked_sum(inner_torque, n),
+        dissipated: chunked_sum(dissipated, n),
     }
-    ring
+}
+
+/// Pass 2 of [`derivatives`]: centres p = r e_r and velocities ṙ e_r + r θ̇ e_θ relative to
+/// the outer ring, and 1/r. Each slice is its own argument, so the compiler knows they do not
+/// overlap and the loop vectorizes without run-time checks (as in the other per-roller passes).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn roller_centres(
+    radius: &[f64],
+    radial_rate: &[f64],
+    orbital_rate: &[f64],
+    sin: &[f64],
+    cos: &[f64],
+    px: &mut [f64],
+    pz: &mut [f64],
+    vx: &mut [f64],
+    vz: &mut [f64],
+    inverse_radius: &mut [f64],
+) {
+    let n = radius.len();
+    let (radial_rate, orbital_rate, sin, cos) =
+        (&radial_rate[..n], &orbital_rate[..n], &sin[..n], &cos[..n]);
+    let (px, pz, vx, vz, inverse_radius) = (
+        &mut px[..n],
+        &mut pz[..n],
+        &mut vx[..n],
+        &mut vz[..n],
+        &mut inverse_radius[..n],
+    );
+    for j in 0..n {
+        let (r, rdot, thdot, s, co) = (radius[j], radial_rate[j], orbital_rate[j], sin[j], cos[j]);
+        px[j] = r * co;
+        pz[j] = r * s;
+        vx[j] = rdot * co - r * thdot * s;
+        vz[j] = rdot * s + r * thdot * co;
+        inverse_radius[j] = 1.0 / r;
+    }
+}
+
+/// Whether any two neighbouring rollers (cyclic) are closer than √`limit` (their diameter,
+/// with a margin): squared distances only, in a loop that vectorizes.
+#[inline(always)]
+fn any_pair_touching(px: &[f64], pz: &[f64], limit: f64) -> bool {
+    let n = px.len();
+    let pz = &pz[..n];
+    // An integer OR of the comparisons: a reduction the compiler vectorizes.
+    let mut touching = 0u64;
+    for j in 0..n - 1 {
+        let (dx, dz) = (px[j + 1] - px[j], pz[j + 1] - pz[j]);
+        touching |= u64::from(dx * dx + dz * dz < limit);
+    }
+    let (dx, dz) = (px[0] - px[n - 1], pz[0] - pz[n - 1]);
+    (touching | u64::from(dx * dx + dz * dz < limit)) != 0
+}
+
+/// The roller equations of motion in the outer ring's translating frame (Eqs. 28–29,
+/// docs/model.md §8): gravity and the frame's acceleration act together as (gy, gz) =
+/// g ẑ + q̈_o; 1/m_b and 1/I_b given.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn roller_equations(
+    (gy, gz, inverse_mass, inverse_inertia): (f64, f64, f64, f64),
+    radius: &[f64],
+    radial_rate: &[f64],
+    orbital_rate: &[f64],
+    spin_rate: &[f64],
+    sin: &[f64],
+    cos: &[f64],
+    inverse_radius: &[f64],
+    fy: &[f64],
+    fz: &[f64],
+    moment: &[f64],
+    d_radius: &mut [f64],
+    d_radial_rate: &mut [f64],
+    d_azimuth: &mut [f64],
+    d_orbital_rate: &mut [f64],
+    d_spin: &mut [f64],
+    d_spin_rate: &mut [f64],
+) {
+    let n = radius.len();
+    let (radial_rate, orbital_rate, spin_rate) =
+        (&radial_rate[..n], &orbital_rate[..n], &spin_rate[..n]);
+    let (sin, cos, inverse_radius) = (&sin[..n], &cos[..n], &inverse_radius[..n]);
+    let (fy, fz, moment) = (&fy[..n], &fz[..n], &moment[..n]);
+    let (d_radius, d_radial_rate, d_azimuth) = (
+        &mut d_radius[..n],
+        &mut d_radial_rate[..n],
+        &mut d_azimuth[..n],
+    );
+    let (d_orbital_rate, d_spin, d_spin_rate) = (
+        &mut d_orbital_rate[..n],
+        &mut d_spin[..n],
+        &mut d_spin_rate[..n],
+    );
+    for j in 0..n {
+        let (r, rdot, thdot, s, co) = (radius[j], radial_rate[j], orbital_rate[j], sin[j], cos[j]);
+        let f_r = fy[j] * co + fz[j] * s;
+        let f_t = -fy[j] * s + fz[j] * co;
+        let g_r = gy * co + gz * s;
+        let g_t = -gy * s + gz * co;
+        d_radius[j] = rdot;
+        d_radial_rate[j] = r * thdot * thdot + f_r * inverse_mass - g_r;
+        d_azimuth[j] = thdot;
+        d_orbital_rate[j] = (f_t * inverse_mass - g_t - 2.0 * rdot * thdot) * inverse_radius[j];
+        d_spin[j] = spin_rate[j];
+        d_spin_rate[j] = moment[j] * inverse_inertia;
+    }
 }
 
 /// Right-hand side ẏ = f(y) of the equations of motion for the inputs `inputs` of this
@@ -1086,14 +1276,18 @@ pub(super) fn derivatives(
         }
     }
     // Pass 2: roller centres and velocities relative to the outer ring, ṙ e_r + r θ̇ e_θ.
-    for j in 0..n {
-        let (r, rdot, thdot, s, co) = (radius[j], radial_rate[j], orbital_rate[j], sin[j], cos[j]);
-        px[j] = r * co;
-        pz[j] = r * s;
-        vx[j] = rdot * co - r * thdot * s;
-        vz[j] = rdot * s + r * thdot * co;
-        inverse_radius[j] = 1.0 / r;
-    }
+    roller_centres(
+        radius,
+        radial_rate,
+        orbital_rate,
+        sin,
+        cos,
+        px,
+        pz,
+        vx,
+        vz,
+        inverse_radius,
+    );
     // Pass 3: defect terms. Without defects the rows keep the zeros of `Scratch::new` (a
     // model's defects never change, and each model has its own scratch).
     if c.defects != Defects::default() {
@@ -1126,33 +1320,33 @@ pub(super) fn derivatives(
         contacts,
         [fy, fz, moment],
     );
-    // Pass 5: roller–roller contact between neighbours j and j + 1 (cyclic).
+    // Pass 5: roller–roller contact between neighbours j and j + 1 (cyclic), computed only
+    // when a pair touches (a loop that vectorizes tells); without contact the pairs change
+    // nothing.
     let mut pair_dissipated = 0.0;
-    for j in 0..n - 1 {
-        let dissipated;
-        (pair_fy[j], pair_fz[j], dissipated) = roller_pair(
-            c,
-            (px[j], pz[j]),
-            (px[j + 1], pz[j + 1]),
-            (vx[j], vz[j]),
-            (vx[j + 1], vz[j + 1]),
-        );
-        pair_dissipated += dissipated;
-    }
-    let dissipated;
-    (pair_fy[n - 1], pair_fz[n - 1], dissipated) = roller_pair(
-        c,
-        (px[n - 1], pz[n - 1]),
-        (px[0], pz[0]),
-        (vx[n - 1], vz[n - 1]),
-        (vx[0], vz[0]),
-    );
-    pair_dissipated += dissipated;
-    fy[0] = fy[0] - pair_fy[0] + pair_fy[n - 1];
-    fz[0] = fz[0] - pair_fz[0] + pair_fz[n - 1];
-    for j in 1..n {
-        fy[j] = fy[j] + pair_fy[j - 1] - pair_fy[j];
-        fz[j] = fz[j] + pair_fz[j - 1] - pair_fz[j];
+    if any_pair_touching(
+        px,
+        pz,
+        c.roller_diameter * c.roller_diameter * (1.0 + 1e-12),
+    ) {
+        for j in 0..n {
+            let k = if j + 1 < n { j + 1 } else { 0 };
+            let dissipated;
+            (pair_fy[j], pair_fz[j], dissipated) = roller_pair(
+                c,
+                (px[j], pz[j]),
+                (px[k], pz[k]),
+                (vx[j], vz[j]),
+                (vx[k], vz[k]),
+            );
+            pair_dissipated += dissipated;
+        }
+        fy[0] = fy[0] - pair_fy[0] + pair_fy[n - 1];
+        fz[0] = fz[0] - pair_fz[0] + pair_fz[n - 1];
+        for j in 1..n {
+            fy[j] = fy[j] + pair_fy[j - 1] - pair_fy[j];
+            fz[j] = fz[j] + pair_fz[j - 1] - pair_fz[j];
+        }
     }
 
     let (outer_force, inner_force, torque) = (ring.outer, ring.inner, ring.inner_torque);
@@ -1209,25 +1403,34 @@ pub(super) fn derivatives(
     let (d_orbital_rate, rest) = rest.split_at_mut(n);
     let (d_spin, d_spin_rate) = rest.split_at_mut(n);
     // Multiplications by 1/m_b and 1/I_b: a division costs several multiplications' time.
-    let (inverse_mass, inverse_inertia) = (1.0 / c.roller_mass, 1.0 / c.roller_inertia);
-    let (gy, gz) = (carried[0], carried[1]);
-    for j in 0..n {
-        let (r, rdot, thdot, s, co) = (radius[j], radial_rate[j], orbital_rate[j], sin[j], cos[j]);
-        let f_r = fy[j] * co + fz[j] * s;
-        let f_t = -fy[j] * s + fz[j] * co;
-        let g_r = gy * co + gz * s;
-        let g_t = -gy * s + gz * co;
-        d_radius[j] = rdot;
-        d_radial_rate[j] = r * thdot * thdot + f_r * inverse_mass - g_r;
-        d_azimuth[j] = thdot;
-        d_orbital_rate[j] = (f_t * inverse_mass - g_t - 2.0 * rdot * thdot) * inverse_radius[j];
-        d_spin[j] = spin_rate[j];
-        d_spin_rate[j] = moment[j] * inverse_inertia;
-    }
+    roller_equations(
+        (
+            carried[0],
+            carried[1],
+            1.0 / c.roller_mass,
+            1.0 / c.roller_inertia,
+        ),
+        radius,
+        radial_rate,
+        orbital_rate,
+        spin_rate,
+        sin,
+        cos,
+        inverse_radius,
+        fy,
+        fz,
+        moment,
+        d_radius,
+        d_radial_rate,
+        d_azimuth,
+        d_orbital_rate,
+        d_spin,
+        d_spin_rate,
+    );
 
     if let Some(p) = probe {
-        p.inner_load[..n].copy_from_slice(&contacts.load[..n]);
-        p.outer_load[..n].copy_from_slice(&contacts.load[OUTER..OUTER + n]);
+        p.inner_load[..n].copy_from_slice(&contacts.output[0][..n]);
+        p.outer_load[..n].copy_from_slice(&contacts.output[0][n..2 * n]);
         p.wheel_rail_force = wheel_rail;
         p.wheel_rail_bracket = bracket;
         p.support_force = support;
