@@ -131,7 +131,7 @@ profile: shim
 	mkdir -p results
 	valgrind --tool=callgrind --callgrind-out-file=results/callgrind.out \
 		--collect-atstart=no '--toggle-collect=*dispatch_unsafe::advance' \
-		$(BENCH_EXE) --profile-only 2>&1 | tee results/callgrind.log
+		$(BENCH_EXE) --profile-only $(CASE) 2>&1 | tee results/callgrind.log
 	callgrind_annotate results/callgrind.out | sed -n 1,40p
 	@awk '/RHS evaluations/ { for (i = 1; i < NF; i++) if ($$(i+1) == "RHS") rhs = $$i } \
 		/Collected :/ { ir = $$NF } \

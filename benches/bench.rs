@@ -7,7 +7,7 @@
 //! | (none) | machine, real-time factors, ns per RK4 step vs roller count, C-ABI overhead, heap |
 //! | `--accuracy` | accuracy–cost study against a 0.25 µs reference and the stability limit |
 //! | `--rtf-only` | the machine and the real-time factors per path, nothing else |
-//! | `--profile-only` | 0.02 s of the healthy Table 1 case, nothing else (for callgrind) |
+//! | `--profile-only [outer\|defects-track]` | 0.02 s of the healthy Table 1 case (or the outer-defect, or the three defects on a track), nothing else (for callgrind) |
 //! | `--abi-instructions S` | C-ABI vs direct doStep loops alone, for callgrind instruction counts |
 //! | `--memory-child` | (internal) RSS of one C-ABI instance in a fresh process |
 //!
@@ -881,12 +881,18 @@ fn stability_limit(name: &str, make: fn() -> Parameters) {
 
 // ---------------------------------------------------------------------------------------------
 
-fn profile_only() {
-    let mut m = model(healthy());
+fn profile_only(case: Option<&str>) {
+    let parameters = match case {
+        Some("outer") => outer_defect(),
+        Some("defects-track") => all_defects_track(),
+        _ => healthy(),
+    };
+    let mut m = model(parameters);
     let (wall, cpu) = time_advance(&mut m, 0.02, 1e-3);
     println!(
-        "profile-only: 0.02 s healthy in {wall:.3} s wall, {cpu:.3} s thread CPU, {} RHS \
+        "profile-only: 0.02 s {} in {wall:.3} s wall, {cpu:.3} s thread CPU, {} RHS \
          evaluations, on the {} instruction-set path",
+        case.unwrap_or("healthy"),
         m.rhs_evaluations(),
         Isa::of_process().0.name()
     );
@@ -950,8 +956,8 @@ fn main() {
         memory_child();
         return;
     }
-    if has("--profile-only") {
-        profile_only();
+    if let Some(k) = args.iter().position(|a| a == "--profile-only") {
+        profile_only(args.get(k + 1).map(String::as_str));
         return;
     }
     machine();

@@ -116,10 +116,10 @@ pub fn outer_race_angle(azimuth: f64, position: f64) -> f64 {
     elementary::wrap_angle(azimuth - position)
 }
 
-/// Angle into an inner-race defect zone: (θ_j − θ_i − φ0) mod 2π (Eq. 18, corrected).
+/// Angle into an inner-race defect zone: (θ_j − (θ_i + φ0)) mod 2π (Eq. 18, corrected).
 #[inline]
 pub fn inner_race_angle(azimuth: f64, ring_angle: f64, position: f64) -> f64 {
-    elementary::wrap_angle(azimuth - ring_angle - position)
+    elementary::wrap_angle(azimuth - (ring_angle + position))
 }
 
 /// Angles into a roller defect at the outer and the inner contact (Eq. 24, corrected): the spin

@@ -531,6 +531,10 @@ struct DefectRows {
     slope_azimuth: [f64; MAX_ROLLERS],
     slope_ring: [f64; MAX_ROLLERS],
     slope_spin: [f64; MAX_ROLLERS],
+    /// The rollers whose terms the last evaluation set (the others are zero), so that the next
+    /// one clears just those: a roller is inside a defect's zone for a few percent of a turn.
+    touched: [usize; 2 * MAX_ROLLERS],
+    touched_count: usize,
 }
 
 impl DefectRows {
@@ -542,16 +546,41 @@ impl DefectRows {
             slope_azimuth: z,
             slope_ring: z,
             slope_spin: z,
+            touched: [0; 2 * MAX_ROLLERS],
+            touched_count: 0,
         }
     }
 
+    /// Every term zero again.
     #[inline(always)]
-    fn set(&mut self, j: usize, t: DefectTerms) {
-        self.reduction[j] = t.reduction;
-        self.rate[j] = t.rate;
-        self.slope_azimuth[j] = t.slope_azimuth;
-        self.slope_ring[j] = t.slope_ring;
-        self.slope_spin[j] = t.slope_spin;
+    fn clear(&mut self) {
+        for &j in &self.touched[..self.touched_count] {
+            self.reduction[j] = 0.0;
+            self.rate[j] = 0.0;
+            self.slope_azimuth[j] = 0.0;
+            self.slope_ring[j] = 0.0;
+            self.slope_spin[j] = 0.0;
+        }
+        self.touched_count = 0;
+    }
+
+    /// Adds a defect's profile (δ_d, dδ_d/dφ) at roller j with the angle's rate and the
+    /// angle's sensitivities to θ, θ_i and φ (±1 or 0).
+    #[inline(always)]
+    fn add(
+        &mut self,
+        j: usize,
+        (d, slope): (f64, f64),
+        rate: f64,
+        [azimuth, ring, spin]: [f64; 3],
+    ) {
+        self.reduction[j] += d;
+        self.rate[j] += slope * rate;
+        self.slope_azimuth[j] += azimuth * slope;
+        self.slope_ring[j] += ring * slope;
+        self.slope_spin[j] += spin * slope;
+        self.touched[self.touched_count] = j;
+        self.touched_count += 1;
     }
 }
 
@@ -633,6 +662,10 @@ pub(super) struct Scratch {
     /// What the defects do at the inner and outer contacts (Eqs. 14–24).
     inner_defect: DefectRows,
     outer_defect: DefectRows,
+    /// Angles into a defect zone, one per roller.
+    defect_angle: [f64; MAX_ROLLERS],
+    /// Squared distance of roller j to roller j + 1 (cyclic).
+    pair_squared: [f64; MAX_ROLLERS],
     contacts: ContactRows,
     /// Force of the race contacts on roller j [N] and its spin moment [N·m].
     fy: [f64; MAX_ROLLERS],
@@ -656,6 +689,8 @@ impl Scratch {
             inverse_radius: z,
             inner_defect: DefectRows::new(),
             outer_defect: DefectRows::new(),
+            defect_angle: [0.0; MAX_ROLLERS],
+            pair_squared: [0.0; MAX_ROLLERS],
             contacts: ContactRows::new(),
             fy: z,
             fz: z,
@@ -1073,6 +1108,66 @@ fn race_contacts(
     }
 }
 
+/// The angles `azimuth[j] − offset` reduced to [0, 2π) (Eq. 18), in a loop that vectorizes.
+#[inline(always)]
+fn wrapped_angles(azimuth: &[f64], offset: f64, angle: &mut [f64]) {
+    let angle = &mut angle[..azimuth.len()];
+    for (a, &theta) in angle.iter_mut().zip(azimuth) {
+        *a = elementary::wrap_angle(theta - offset);
+    }
+}
+
+/// Pass 3 of [`derivatives`]: what the defects do to every roller's contacts (the same terms as
+/// [`inner_defect_terms`] and [`outer_defect_terms`], summed in the same order), for rollers
+/// 0..N. The angles into a race defect's zone are computed for all rollers in a loop that
+/// vectorizes; only the roller or two inside the zone evaluate the profile.
+#[inline(always)]
+fn defect_rows(
+    c: &Constants,
+    (ring_angle, omega_i): (f64, f64),
+    [azimuth, orbital_rate, spin, spin_rate]: [&[f64]; 4],
+    [inner, outer]: [&mut DefectRows; 2],
+    angle: &mut [f64; MAX_ROLLERS],
+) {
+    let n = azimuth.len();
+    inner.clear();
+    outer.clear();
+    if let Some((shape, position)) = c.defects.outer {
+        wrapped_angles(azimuth, position, angle);
+        for j in 0..n {
+            if angle[j] <= shape.extent {
+                outer.add(j, shape.profile(angle[j]), orbital_rate[j], [1.0, 0.0, 0.0]);
+            }
+        }
+    }
+    if let Some((shape, position)) = c.defects.inner {
+        // θ − (θ_i + φ0), as `inner_race_angle` forms it.
+        wrapped_angles(azimuth, ring_angle + position, angle);
+        for j in 0..n {
+            if angle[j] <= shape.extent {
+                let rate = orbital_rate[j] - omega_i;
+                inner.add(j, shape.profile(angle[j]), rate, [1.0, -1.0, 0.0]);
+            }
+        }
+    }
+    if let Some((j, outer_shape, inner_shape)) = c.defects.roller {
+        let (outer_angle, inner_angle) = roller_angles(spin[j], azimuth[j]);
+        let relative_spin = spin_rate[j] - orbital_rate[j];
+        outer.add(
+            j,
+            outer_shape.profile(outer_angle),
+            relative_spin,
+            [-1.0, 0.0, 1.0],
+        );
+        inner.add(
+            j,
+            inner_shape.profile(inner_angle),
+            relative_spin,
+            [-1.0, 0.0, 1.0],
+        );
+    }
+}
+
 /// Pass 2 of [`derivatives`]: centres p = r e_r and velocities ṙ e_r + r θ̇ e_θ relative to
 /// the outer ring, and 1/r. Each slice is its own argument, so the compiler knows they do not
 /// overlap and the loop vectorizes without run-time checks (as in the other per-roller passes).
@@ -1111,19 +1206,19 @@ fn roller_centres(
 }
 
 /// Whether any two neighbouring rollers (cyclic) are closer than √`limit` (their diameter,
-/// with a margin): squared distances only, in a loop that vectorizes.
+/// with a margin): the squared distances in a loop that vectorizes, into `squared`, then one
+/// comparison each.
 #[inline(always)]
-fn any_pair_touching(px: &[f64], pz: &[f64], limit: f64) -> bool {
+fn any_pair_touching(px: &[f64], pz: &[f64], limit: f64, squared: &mut [f64]) -> bool {
     let n = px.len();
-    let pz = &pz[..n];
-    // An integer OR of the comparisons: a reduction the compiler vectorizes.
-    let mut touching = 0u64;
+    let (pz, squared) = (&pz[..n], &mut squared[..n]);
     for j in 0..n - 1 {
         let (dx, dz) = (px[j + 1] - px[j], pz[j + 1] - pz[j]);
-        touching |= u64::from(dx * dx + dz * dz < limit);
+        squared[j] = dx * dx + dz * dz;
     }
     let (dx, dz) = (px[0] - px[n - 1], pz[0] - pz[n - 1]);
-    (touching | u64::from(dx * dx + dz * dz < limit)) != 0
+    squared[n - 1] = dx * dx + dz * dz;
+    squared.iter().any(|&s| s < limit)
 }
 
 /// The roller equations of motion in the outer ring's translating frame (Eqs. 28–29,
@@ -1233,7 +1328,7 @@ pub(super) fn derivatives(
     let (radial_rate, rest) = rest.split_at(n);
     let (azimuth, rest) = rest.split_at(n);
     let (orbital_rate, rest) = rest.split_at(n);
-    let (_spin, spin_rate) = rest.split_at(n);
+    let (spin, spin_rate) = rest.split_at(n);
 
     let Scratch {
         sin,
@@ -1245,6 +1340,8 @@ pub(super) fn derivatives(
         inverse_radius,
         inner_defect,
         outer_defect,
+        defect_angle,
+        pair_squared,
         contacts,
         fy,
         fz,
@@ -1291,10 +1388,13 @@ pub(super) fn derivatives(
     // Pass 3: defect terms. Without defects the rows keep the zeros of `Scratch::new` (a
     // model's defects never change, and each model has its own scratch).
     if c.defects != Defects::default() {
-        for j in 0..n {
-            inner_defect.set(j, inner_defect_terms(c, y, j, omega_i));
-            outer_defect.set(j, outer_defect_terms(c, y, j));
-        }
+        defect_rows(
+            c,
+            (y[INNER_ANGLE], omega_i),
+            [azimuth, orbital_rate, spin, spin_rate],
+            [inner_defect, outer_defect],
+            defect_angle,
+        );
     }
     // Pass 4: race contacts.
     let ring = race_contacts(
@@ -1324,11 +1424,8 @@ pub(super) fn derivatives(
     // when a pair touches (a loop that vectorizes tells); without contact the pairs change
     // nothing.
     let mut pair_dissipated = 0.0;
-    if any_pair_touching(
-        px,
-        pz,
-        c.roller_diameter * c.roller_diameter * (1.0 + 1e-12),
-    ) {
+    let limit = c.roller_diameter * c.roller_diameter * (1.0 + 1e-12);
+    if any_pair_touching(px, pz, limit, pair_squared) {
         for j in 0..n {
             let k = if j + 1 < n { j + 1 } else { 0 };
             let dissipated;
