@@ -74,8 +74,8 @@ pub fn exp_nonpositive(x: f64) -> f64 {
 /// (below 2.2e-308 m) and NaN give 0.
 ///
 /// δ = 2^e m with m ∈ [1/√2, √2); e = 9q + s with s ∈ 0..8; δ^(1/9) = 2^q · 2^(s/9) · e^(ln(m)/9),
-/// with ln m = 2 atanh z, z = (m − 1)/(m + 1), |z| ≤ 0.172, by its series to z^23 (remainder
-/// below 1e-18), and e^u, |u| ≤ 0.039, by its Taylor series to u^8 (remainder below 1e-18).
+/// with ln m = 2 atanh z, z = (m − 1)/(m + 1), |z| ≤ 0.172, by its series to z^19 (remainder
+/// below 3e-16 of ln m, 4e-17 in ln(m)/9), and e^u, |u| ≤ 0.039, by its Taylor series to u^8 (remainder below 1e-18).
 #[inline(always)]
 pub fn ten_ninths_power(deflection: f64) -> f64 {
     let valid = deflection >= f64::MIN_POSITIVE;
@@ -97,8 +97,8 @@ pub fn ten_ninths_power(deflection: f64) -> f64 {
     }
     let z = (m - 1.0) / (m + 1.0);
     let w = z * z;
-    let mut series = 1.0 / 23.0;
-    for k in (0..11).rev() {
+    let mut series = 1.0 / 19.0;
+    for k in (0..9).rev() {
         series = series * w + 1.0 / (2 * k + 1) as f64;
     }
     let u = (2.0 / 9.0) * z * series;
