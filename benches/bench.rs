@@ -675,8 +675,9 @@ fn run_sampled(mut parameters: Parameters, h: f64) -> Result<Run, ModelError> {
     let skip = (DISCARD / SAMPLE).round() as usize;
     let mut samples = Vec::with_capacity(count - skip);
     let start = thread_cpu();
+    let isa = Isa::of_process().0;
     for k in 0..count {
-        m.advance(SAMPLE)?;
+        advance(isa, &mut m, SAMPLE, &InputDerivatives::default())?;
         if k + 1 > skip {
             samples.push(m.outputs().outer_ring.acceleration[1]);
         }
