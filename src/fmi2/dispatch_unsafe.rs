@@ -11,9 +11,10 @@
 //! gives the same outputs and FMU states bit for bit).
 //!
 //! Choice: the widest path the processor supports (`is_x86_feature_detected!`), unless the
-//! environment variable `AXLEBOXBEARING_ISA` = `baseline`, `avx2` or `avx512` asks for another;
-//! a request the processor cannot run, or a value that is none of these, falls back to the
-//! detected path with a warning that the instance logs. The choice is made once per process.
+//! environment variable `AXLEBOXBEARING_ISA` = `baseline`, `avx2` or `avx512` (in any case)
+//! asks for another; a request the processor cannot run, or a value that is none of these,
+//! falls back to the detected path with a warning that the instance logs. The choice is made
+//! once per process.
 //!
 //! Safety contract: a `#[target_feature]` function may only be called on a processor that has
 //! the features; [`advance`] calls a wrapper only for an [`Isa`] that [`Isa::supported`]
@@ -73,10 +74,15 @@ impl Isa {
     /// the request cannot be honoured.
     pub fn choose(request: Option<&str>) -> (Isa, Option<String>) {
         let detected = Isa::detected();
-        let Some(request) = request else {
+        // Unset or empty: the detected path. Names are read without regard to case or
+        // surrounding blanks ("AVX2 " is avx2).
+        let Some(request) = request.map(str::trim).filter(|r| !r.is_empty()) else {
             return (detected, None);
         };
-        match Isa::ALL.iter().find(|isa| isa.name() == request.trim()) {
+        match Isa::ALL
+            .iter()
+            .find(|isa| isa.name().eq_ignore_ascii_case(request))
+        {
             Some(&isa) if isa.supported() => (isa, None),
             Some(&isa) => (
                 detected,
@@ -156,6 +162,8 @@ mod tests {
     fn requests_are_honoured_or_fall_back_with_a_warning() {
         assert_eq!(Isa::choose(None), (Isa::detected(), None));
         assert_eq!(Isa::choose(Some("baseline")), (Isa::Baseline, None));
+        assert_eq!(Isa::choose(Some(" Baseline ")), (Isa::Baseline, None));
+        assert_eq!(Isa::choose(Some("")), (Isa::detected(), None));
         let (isa, warning) = Isa::choose(Some("sse9"));
         assert_eq!(isa, Isa::detected());
         assert!(
