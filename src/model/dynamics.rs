@@ -646,9 +646,10 @@ fn chunked_sum(row: &[f64; MAX_ROLLERS], n: usize) -> f64 {
 }
 
 /// Per-roller working arrays of one right-hand-side evaluation, one array per quantity. The
-/// model owns one, so an evaluation neither allocates nor zeroes memory: every array is written
-/// (for rollers 0..N) before it is read in the same evaluation, except the defect rows, which
-/// a model without defects never writes and which keep the zeros of [`Scratch::new`].
+/// model owns one, so an evaluation does not allocate: every array is written (for rollers
+/// 0..N) before it is read in the same evaluation, except the defect rows (zero but where the
+/// last evaluation set them, which the next clears first; a model without defects never writes
+/// them) and the rows of the ring sums past N (never written, so zero).
 #[derive(Debug, Clone)]
 pub(super) struct Scratch {
     sin: [f64; MAX_ROLLERS],
@@ -1386,7 +1387,8 @@ pub(super) fn derivatives(
         inverse_radius,
     );
     // Pass 3: defect terms. Without defects the rows keep the zeros of `Scratch::new` (a
-    // model's defects never change, and each model has its own scratch).
+    // model's defects never change, and each model has its own scratch); with defects they are
+    // a function of this state alone (`defect_rows` clears what the last evaluation set).
     if c.defects != Defects::default() {
         defect_rows(
             c,
