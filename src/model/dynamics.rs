@@ -320,82 +320,6 @@ pub(super) fn wheel_rail_force(bracket: f64) -> f64 {
     }
 }
 
-/// What the defects do to one contact of one roller (Eqs. 14–24): the deflection reduction δ_d
-/// [m], its rate dδ_d/dt [m/s], and its slopes with respect to the roller's azimuth θ, the inner
-/// ring's rotation θ_i and the roller's spin φ [m/rad].
-///
-/// The slopes make the defects energy-consistent (a departure from the paper): the contact force
-/// is the gradient of the contact potential U(δ_geometric − δ_d), so besides the normal force a
-/// defect gives the roller a tangential force N (∂δ_d/∂θ)/d along the contact tangent (d the
-/// distance between the centres), a spin moment N ∂δ_d/∂φ, and the inner ring a torque
-/// N ∂δ_d/∂θ_i, each with its reaction on the body of the other side. The paper applies only the
-/// reduced normal force, so a pit does work on the bearing: little force while a roller enters
-/// it, a large one at the exit (+33 W for Table 1's outer-race defect at 1590 rpm, more than
-/// the shaft's drive).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-struct DefectTerms {
-    reduction: f64,
-    rate: f64,
-    slope_azimuth: f64,
-    slope_ring: f64,
-    slope_spin: f64,
-}
-
-/// [`DefectTerms`] at the inner contact of roller `j`: an inner-race defect (angle
-/// θ − θ_i − φ0, Eqs. 14–18) and a roller defect (angle η + π = φ − θ + π, Eqs. 19–24). The
-/// angle of the inner contact is taken as θ, the azimuth about the outer-ring centre (the rings
-/// are micrometres apart; the error in the defect's position is ≈ 1e-4 of its extent).
-#[inline]
-fn inner_defect_terms(c: &Constants, y: &[f64], j: usize, omega_i: f64) -> DefectTerms {
-    let l = c.layout;
-    let mut t = DefectTerms::default();
-    if let Some((shape, position)) = c.defects.inner {
-        let angle = inner_race_angle(y[l.azimuth(j)], y[INNER_ANGLE], position);
-        let (d, slope) = shape.profile(angle);
-        t.reduction += d;
-        t.rate += slope * (y[l.orbital_rate(j)] - omega_i);
-        t.slope_azimuth += slope;
-        t.slope_ring -= slope;
-    }
-    if let Some((roller, _, shape)) = c.defects.roller
-        && roller == j
-    {
-        let (_, angle) = roller_angles(y[l.spin(j)], y[l.azimuth(j)]);
-        let (d, slope) = shape.profile(angle);
-        t.reduction += d;
-        t.rate += slope * (y[l.spin_rate(j)] - y[l.orbital_rate(j)]);
-        t.slope_azimuth -= slope;
-        t.slope_spin += slope;
-    }
-    t
-}
-
-/// [`DefectTerms`] at the outer contact of roller `j`: an outer-race defect (angle θ − φ0) and
-/// a roller defect (angle η = φ − θ).
-#[inline]
-fn outer_defect_terms(c: &Constants, y: &[f64], j: usize) -> DefectTerms {
-    let l = c.layout;
-    let mut t = DefectTerms::default();
-    if let Some((shape, position)) = c.defects.outer {
-        let angle = outer_race_angle(y[l.azimuth(j)], position);
-        let (d, slope) = shape.profile(angle);
-        t.reduction += d;
-        t.rate += slope * y[l.orbital_rate(j)];
-        t.slope_azimuth += slope;
-    }
-    if let Some((roller, shape, _)) = c.defects.roller
-        && roller == j
-    {
-        let (angle, _) = roller_angles(y[l.spin(j)], y[l.azimuth(j)]);
-        let (d, slope) = shape.profile(angle);
-        t.reduction += d;
-        t.rate += slope * (y[l.spin_rate(j)] - y[l.orbital_rate(j)]);
-        t.slope_azimuth -= slope;
-        t.slope_spin += slope;
-    }
-    t
-}
-
 /// sin θ_j and cos θ_j without a trigonometric call per stage: each roller's angle is anchored
 /// at the nearest multiple a_j of 2^-10 rad, whose sine and cosine are cached, and
 /// sin(a + Δ) = sin a cos Δ + cos a sin Δ with cos Δ, sin Δ from their Taylor series to Δ⁴, Δ⁵
@@ -522,8 +446,18 @@ impl Default for Probe {
     }
 }
 
-/// What the defects do to the contacts of every roller (one row per field of [`DefectTerms`],
-/// so that the race-contact pass reads them as arrays).
+/// What the defects do to one contact of every roller (Eqs. 14–24), one row per quantity: the
+/// deflection reduction δ_d [m], its rate dδ_d/dt [m/s], and its slopes with respect to the
+/// roller's azimuth θ, the inner ring's rotation θ_i and the roller's spin φ [m/rad].
+///
+/// The slopes make the defects energy-consistent (a departure from the paper): the contact force
+/// is the gradient of the contact potential U(δ_geometric − δ_d), so besides the normal force a
+/// defect gives the roller a tangential force N (∂δ_d/∂θ)/d along the contact tangent (d the
+/// distance between the centres), a spin moment N ∂δ_d/∂φ, and the inner ring a torque
+/// N ∂δ_d/∂θ_i, each with its reaction on the body of the other side. The paper applies only the
+/// reduced normal force, so a pit does work on the bearing: little force while a roller enters
+/// it, a large one at the exit (+33 W for Table 1's outer-race defect at 1590 rpm, more than
+/// the shaft's drive).
 #[derive(Debug, Clone)]
 struct DefectRows {
     reduction: [f64; MAX_ROLLERS],
@@ -1109,19 +1043,24 @@ fn race_contacts(
     }
 }
 
-/// The angles `azimuth[j] − offset` reduced to [0, 2π) (Eq. 18), in a loop that vectorizes.
+/// The angle into a race defect's zone, `angle_of(θ_j)`, of every roller, in a loop that
+/// vectorizes.
 #[inline(always)]
-fn wrapped_angles(azimuth: &[f64], offset: f64, angle: &mut [f64]) {
+fn race_angles(azimuth: &[f64], angle: &mut [f64], angle_of: impl Fn(f64) -> f64) {
     let angle = &mut angle[..azimuth.len()];
     for (a, &theta) in angle.iter_mut().zip(azimuth) {
-        *a = elementary::wrap_angle(theta - offset);
+        *a = angle_of(theta);
     }
 }
 
-/// Pass 3 of [`derivatives`]: what the defects do to every roller's contacts (the same terms as
-/// [`inner_defect_terms`] and [`outer_defect_terms`], summed in the same order), for rollers
-/// 0..N. The angles into a race defect's zone are computed for all rollers in a loop that
-/// vectorizes; only the roller or two inside the zone evaluate the profile.
+/// Pass 3 of [`derivatives`], and the defects' part of [`Model::energy`]: what the defects do to
+/// every roller's contacts, for rollers 0..N. At the outer contact: an outer-race defect (angle
+/// θ − φ0) and a roller defect (angle η = φ − θ); at the inner contact: an inner-race defect
+/// (angle θ − θ_i − φ0, Eqs. 14–18) and a roller defect (angle η + π, Eqs. 19–24). The angle of
+/// the inner contact is taken as θ, the azimuth about the outer-ring centre (the rings are
+/// micrometres apart; the error in the defect's position is ≈ 1e-4 of its extent). The angles
+/// into a race defect's zone are computed for all rollers in a loop that vectorizes; only the
+/// roller or two inside the zone evaluate the profile.
 #[inline(always)]
 fn defect_rows(
     c: &Constants,
@@ -1134,7 +1073,7 @@ fn defect_rows(
     inner.clear();
     outer.clear();
     if let Some((shape, position)) = c.defects.outer {
-        wrapped_angles(azimuth, position, angle);
+        race_angles(azimuth, angle, |theta| outer_race_angle(theta, position));
         for j in 0..n {
             if angle[j] <= shape.extent {
                 outer.add(j, shape.profile(angle[j]), orbital_rate[j], [1.0, 0.0, 0.0]);
@@ -1142,8 +1081,9 @@ fn defect_rows(
         }
     }
     if let Some((shape, position)) = c.defects.inner {
-        // θ − (θ_i + φ0), as `inner_race_angle` forms it.
-        wrapped_angles(azimuth, ring_angle + position, angle);
+        race_angles(azimuth, angle, |theta| {
+            inner_race_angle(theta, ring_angle, position)
+        });
         for j in 0..n {
             if angle[j] <= shape.extent {
                 let rate = orbital_rate[j] - omega_i;
@@ -1897,6 +1837,21 @@ impl Model {
         // Rollers: positions relative to the outer ring; absolute velocity ċ_o + ṙ e_r + r θ̇ e_θ.
         let mut p = [[0.0f64; 2]; MAX_ROLLERS];
         let (yr, zr) = (y[INNER_Y] - y[OUTER_Y], y[INNER_Z] - y[OUTER_Z]);
+        // The potentials of the contacts as they are, defects included.
+        let (mut inner_d, mut outer_d) = (DefectRows::new(), DefectRows::new());
+        let row = |first: usize| &y[first..first + l.n];
+        defect_rows(
+            c,
+            (y[INNER_ANGLE], self.inputs.shaft_speed),
+            [
+                row(l.azimuth(0)),
+                row(l.orbital_rate(0)),
+                row(l.spin(0)),
+                row(l.spin_rate(0)),
+            ],
+            [&mut inner_d, &mut outer_d],
+            &mut [0.0; MAX_ROLLERS],
+        );
         for j in 0..l.n {
             let (r, rdot, thdot) = (y[l.radius(j)], y[l.radial_rate(j)], y[l.orbital_rate(j)]);
             let (s, co) = elementary::sin_cos(y[l.azimuth(j)]);
@@ -1908,15 +1863,10 @@ impl Model {
             e += 0.5 * c.roller_mass * (v[0] * v[0] + v[1] * v[1]);
             e += 0.5 * c.roller_inertia * y[l.spin_rate(j)].powi(2);
             e += c.roller_mass * GRAVITY * (y[OUTER_Z] + r * s);
-            // The potentials of the contacts as they are, defects included.
-            let (inner_d, outer_d) = (
-                inner_defect_terms(c, y, j, self.inputs.shaft_speed),
-                outer_defect_terms(c, y, j),
-            );
             let di = c.inner_radius + c.roller_radius
                 - ((p[j][0] - yr).powi(2) + (p[j][1] - zr).powi(2)).sqrt()
-                - inner_d.reduction;
-            let d_o = r + c.roller_radius - c.outer_radius - outer_d.reduction;
+                - inner_d.reduction[j];
+            let d_o = r + c.roller_radius - c.outer_radius - outer_d.reduction[j];
             e += hertz_energy(c.contact.stiffness, di) + hertz_energy(c.contact.stiffness, d_o);
         }
         for j in 0..l.n {
