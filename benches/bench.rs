@@ -882,16 +882,17 @@ fn stability_limit(name: &str, make: fn() -> Parameters) {
 
 // ---------------------------------------------------------------------------------------------
 
-fn profile_only(case: Option<&str>) {
+fn profile_only(case: Option<&str>, seconds: Option<&str>) {
+    let seconds: f64 = seconds.map_or(0.02, |s| s.parse().expect("--profile-only CASE SECONDS"));
     let parameters = match case {
         Some("outer") => outer_defect(),
         Some("defects-track") => all_defects_track(),
         _ => healthy(),
     };
     let mut m = model(parameters);
-    let (wall, cpu) = time_advance(&mut m, 0.02, 1e-3);
+    let (wall, cpu) = time_advance(&mut m, seconds, 1e-3);
     println!(
-        "profile-only: 0.02 s {} in {wall:.3} s wall, {cpu:.3} s thread CPU, {} RHS \
+        "profile-only: {seconds} s {} in {wall:.3} s wall, {cpu:.3} s thread CPU, {} RHS \
          evaluations, on the {} instruction-set path",
         case.unwrap_or("healthy"),
         m.rhs_evaluations(),
@@ -958,7 +959,10 @@ fn main() {
         return;
     }
     if let Some(k) = args.iter().position(|a| a == "--profile-only") {
-        profile_only(args.get(k + 1).map(String::as_str));
+        profile_only(
+            args.get(k + 1).map(String::as_str),
+            args.get(k + 2).map(String::as_str),
+        );
         return;
     }
     machine();

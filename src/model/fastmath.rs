@@ -39,6 +39,17 @@ const INVERSE_FACTORIALS: [f64; 14] = {
     c
 };
 
+/// a + b x + c x² + d x³ as (a + b x) + (c + d x) x², with x² given: one step of Estrin's
+/// scheme. The kernels' series are sums of these, so their dependency chains are a few
+/// operations deep rather than one Horner step per term; a chunk's lanes and the chunks in
+/// flight then keep the multipliers busy instead of waiting on the latency of the previous
+/// step (without fused multiply-adds a Horner step costs two latencies). The order of the
+/// operations is fixed by this expression, so every instruction set gives the same bits.
+#[inline(always)]
+fn estrin_pair(a: f64, b: f64, c: f64, d: f64, x: f64, x2: f64) -> f64 {
+    (a + b * x) + (c + d * x) * x2
+}
+
 /// The integer n = round(x) (|x| < 2^51) of `shifted` = x + ROUNDING_SHIFT.
 #[inline(always)]
 fn shifted_integer(shifted: f64) -> i64 {
@@ -63,10 +74,13 @@ pub fn exp_nonpositive(x: f64) -> f64 {
     let k = shifted - ROUNDING_SHIFT;
     let r = (x - k * LN2_HI) - k * LN2_LO;
     let c = INVERSE_FACTORIALS;
-    let mut p = c[13];
-    for &coefficient in c[1..13].iter().rev() {
-        p = p * r + coefficient;
-    }
+    let (r2, r4) = (r * r, (r * r) * (r * r));
+    // Σ_{k=1}^{13} r^(k−1)/k! by Estrin's scheme: four chains of depth three instead of one of
+    // depth twelve (docs at `estrin_pair`).
+    let low = estrin_pair(c[1], c[2], c[3], c[4], r, r2)
+        + estrin_pair(c[5], c[6], c[7], c[8], r, r2) * r4;
+    let high = estrin_pair(c[9], c[10], c[11], c[12], r, r2) + c[13] * r4;
+    let p = low + high * (r4 * r4);
     (1.0 + p * r) * two_power(shifted_integer(shifted))
 }
 
@@ -97,16 +111,16 @@ pub fn ten_ninths_power(deflection: f64) -> f64 {
     }
     let z = (m - 1.0) / (m + 1.0);
     let w = z * z;
-    let mut series = 1.0 / 19.0;
-    for k in (0..9).rev() {
-        series = series * w + 1.0 / (2 * k + 1) as f64;
-    }
+    let w2 = w * w;
+    let w4 = w2 * w2;
+    // Σ_{k=0}^{9} w^k/(2k + 1) and then Σ_{k=1}^{8} u^(k−1)/k!, each by Estrin's scheme.
+    let series = (estrin_pair(1.0, 1.0 / 3.0, 1.0 / 5.0, 1.0 / 7.0, w, w2)
+        + estrin_pair(1.0 / 9.0, 1.0 / 11.0, 1.0 / 13.0, 1.0 / 15.0, w, w2) * w4)
+        + ((1.0 / 17.0) + (1.0 / 19.0) * w) * (w4 * w4);
     let u = (2.0 / 9.0) * z * series;
     let c = INVERSE_FACTORIALS;
-    let mut p = c[8];
-    for &coefficient in c[1..8].iter().rev() {
-        p = p * u + coefficient;
-    }
+    let p = estrin_pair(c[1], c[2], c[3], c[4], u, u * u)
+        + estrin_pair(c[5], c[6], c[7], c[8], u, u * u) * ((u * u) * (u * u));
     let root_m = 1.0 + p * u;
     let root = two_power(shifted_integer(shifted)) * (two_s_ninths * root_m);
     if valid { deflection * root } else { 0.0 }
