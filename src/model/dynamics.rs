@@ -380,9 +380,19 @@ impl AzimuthCache {
             sin[j] = s * cos_d + c * sin_d;
             cos[j] = c * cos_d - s * sin_d;
         }
+        // Whether any roller is that far, as a reduction that vectorizes; only then the loop
+        // with the direct `sin_cos`. Without the test first, a wide instruction set if-converts
+        // that loop and evaluates `sin_cos` for every roller and discards it (the AVX-512 copy
+        // did: 5 % of its time).
+        let mut far = false;
         for j in 0..n {
-            if (theta[j] - anchor[j]).abs() > 1e-3 {
-                (sin[j], cos[j]) = elementary::sin_cos(theta[j]);
+            far |= (theta[j] - anchor[j]).abs() > 1e-3;
+        }
+        if far {
+            for j in 0..n {
+                if (theta[j] - anchor[j]).abs() > 1e-3 {
+                    (sin[j], cos[j]) = elementary::sin_cos(theta[j]);
+                }
             }
         }
     }
