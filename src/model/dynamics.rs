@@ -321,13 +321,15 @@ pub(super) fn wheel_rail_force(bracket: f64) -> f64 {
 }
 
 /// sin θ_j and cos θ_j without a trigonometric call per stage: each roller's angle is anchored
-/// at the nearest multiple a_j of 2^-10 rad, whose sine and cosine are cached, and
+/// at the nearest multiple a_j of 2^-7 rad, whose sine and cosine are cached, and
 /// sin(a + Δ) = sin a cos Δ + cos a sin Δ with cos Δ, sin Δ from their Taylor series to Δ⁴, Δ⁵
-/// (remainders Δ⁶/720, Δ⁷/5040 < 2e-21 for |Δ| ≤ 1e-3, far below one ulp). An anchor moves
-/// about every ten 1 µs substeps at 2100 rpm, so `sin_cos` runs for one roller in ten. Beyond
-/// |Δ| = 1e-3 rad the direct `sin_cos` is used. The anchors are a function of the state at the
-/// step's start, so results do not depend on the history of the cache (a restored model
-/// continues bit-identically). The physics is unchanged; results agree to round-off.
+/// (remainders Δ⁶/720 < 2.2e-17 and Δ⁷/5040 < 1.6e-20 for |Δ| ≤ 5e-3, a fifth of an ulp of
+/// cos Δ and far below one of sin Δ). An anchor moves about every eighty 1 µs substeps at
+/// 2100 rpm, so `sin_cos` runs for about one roller in eighty per substep. Beyond |Δ| = 5e-3
+/// rad (only in a substep far longer than any the model runs) the direct `sin_cos` is used.
+/// The anchors are a function of the state at the step's start, so results do not depend on
+/// the history of the cache (a restored model continues bit-identically). The physics is
+/// unchanged; results agree to round-off (test `azimuth_cache_agrees_with_sin_cos`).
 #[derive(Debug, Clone)]
 pub(super) struct AzimuthCache {
     anchor: [f64; MAX_ROLLERS],
@@ -335,8 +337,10 @@ pub(super) struct AzimuthCache {
     cos: [f64; MAX_ROLLERS],
 }
 
-/// Spacing of the anchors of [`AzimuthCache`]: 2^-10 rad (a power of two, so anchoring is exact).
-const ANCHOR_SPACING: f64 = 1.0 / 1024.0;
+/// Spacing of the anchors of [`AzimuthCache`]: 2^-7 rad (a power of two, so anchoring is exact).
+const ANCHOR_SPACING: f64 = 1.0 / 128.0;
+/// Beyond this distance from its anchor [rad] a roller's sine and cosine come from `sin_cos`.
+const ANCHOR_REACH: f64 = 5e-3;
 
 impl AzimuthCache {
     pub fn new() -> Self {
@@ -365,7 +369,8 @@ impl AzimuthCache {
 
     /// (sin θ, cos θ) of every roller at the angles `theta` into `sin` and `cos`: first the
     /// series about the anchors for all rollers (a loop without branches, which vectorizes),
-    /// then the direct `sin_cos` for the rare roller farther than 1e-3 rad from its anchor.
+    /// then the direct `sin_cos` for the rare roller farther than [`ANCHOR_REACH`] from its
+    /// anchor.
     #[inline(always)]
     pub fn sin_cos_all(&self, theta: &[f64], sin: &mut [f64], cos: &mut [f64]) {
         let n = theta.len();
@@ -386,11 +391,11 @@ impl AzimuthCache {
         // did: 5 % of its time).
         let mut far = false;
         for j in 0..n {
-            far |= (theta[j] - anchor[j]).abs() > 1e-3;
+            far |= (theta[j] - anchor[j]).abs() > ANCHOR_REACH;
         }
         if far {
             for j in 0..n {
-                if (theta[j] - anchor[j]).abs() > 1e-3 {
+                if (theta[j] - anchor[j]).abs() > ANCHOR_REACH {
                     (sin[j], cos[j]) = elementary::sin_cos(theta[j]);
                 }
             }
@@ -686,6 +691,19 @@ fn race_contact_laws<const RATIO: bool, const TRACTION: bool>(
     let [load, traction, power] = output;
     for k in 0..count.div_ceil(LANES) {
         let at = k * LANES;
+        // A chunk of contacts that all lack contact (the inner contacts outside the load zone)
+        // has no load, traction or power: the laws give exactly these zeros for δ ≤ 0.
+        let deflection = chunk(d, at);
+        let mut touching = false;
+        for &dl in deflection {
+            touching |= dl > 0.0;
+        }
+        if !touching {
+            for row in [&mut *load, &mut *traction, &mut *power] {
+                *chunk_mut(row, at) = [0.0; LANES];
+            }
+            continue;
+        }
         race_contact_chunk::<RATIO, TRACTION>(
             c,
             [chunk(d, at), chunk(r, at), chunk(s, at)],
@@ -1989,7 +2007,8 @@ mod tests {
         let mut seasoned = AzimuthCache::new();
         for k in 0..200_000 {
             let start = -7.0 + k as f64 * 7.3e-5; // an unwrapped angle, crossing anchors
-            let stage = start + 4.9e-4 * ((k % 7) as f64 - 3.0) / 3.0;
+            // Stage angles up to 1e-3 rad from the start (a 10 µs substep at 10 000 rpm).
+            let stage = start + 1e-3 * ((k % 7) as f64 - 3.0) / 3.0;
             seasoned.refresh(&[start]);
             let mut fresh = AzimuthCache::new();
             fresh.refresh(&[start]);
@@ -2010,5 +2029,9 @@ mod tests {
         let mut cache = AzimuthCache::new();
         cache.refresh(&[1.0]);
         assert_eq!(one(&cache, 1.1), 1.1f64.sin_cos());
+        assert_eq!(
+            one(&cache, 1.0 + ANCHOR_REACH + 1e-4),
+            elementary::sin_cos(1.0 + ANCHOR_REACH + 1e-4)
+        );
     }
 }
