@@ -87,19 +87,19 @@ pub fn exp_nonpositive(x: f64) -> f64 {
 /// δ^(10/9) for normal δ > 0, else 0 (the Hertz line-contact exponent, Eq. 2); subnormal δ
 /// (below 2.2e-308 m) and NaN give 0.
 ///
-/// δ = 2^e m with m ∈ [1/√2, √2); e = 9q + s with s ∈ 0..8; δ^(1/9) = 2^q · 2^(s/9) · e^(ln(m)/9),
-/// with ln m = 2 atanh z, z = (m − 1)/(m + 1), |z| ≤ 0.172, by its series to z^19 (remainder
-/// below 3e-16 of ln m, 4e-17 in ln(m)/9), and e^u, |u| ≤ 0.039, by its Taylor series to u^8 (remainder below 1e-18).
+/// δ = 2^e m with m ∈ [1, 2); e = 9q + s with s ∈ 0..8; δ^(1/9) = 2^q · 2^(s/9) · m^(1/9).
+/// m^(1/9) starts from t = 1 + y R(y), y = m − 1 (exact), R of degree 5 ([`NINTH_ROOT_GUESS`]),
+/// within 4.2e-7 of it; then one correction, no iteration: with ε = m/t⁹ − 1 (|ε| < 3.8e-6),
+/// m^(1/9) = t (1 + ε)^(1/9) = t (1 + ε/9 − 4ε²/81 + …), whose first omitted term, 52ε³/2187,
+/// is below 1.3e-18. The rounding errors of t⁹ reach ε, and so the root, divided by nine. At
+/// m = 1 every step is exact, so powers of 2^9 come out exact.
 #[inline(always)]
 pub fn ten_ninths_power(deflection: f64) -> f64 {
     let valid = deflection >= f64::MIN_POSITIVE;
     let d = if valid { deflection } else { 1.0 };
     let bits = d.to_bits();
-    let exponent = f64::from_bits((bits >> 52) | 0x4330_0000_0000_0000) - EXPONENT_SHIFT;
-    let mantissa = f64::from_bits((bits & MANTISSA_MASK) | ONE_BITS);
-    let high = mantissa > std::f64::consts::SQRT_2;
-    let m = if high { 0.5 * mantissa } else { mantissa };
-    let e = if high { exponent + 1.0 } else { exponent };
+    let e = f64::from_bits((bits >> 52) | 0x4330_0000_0000_0000) - EXPONENT_SHIFT;
+    let m = f64::from_bits((bits & MANTISSA_MASK) | ONE_BITS);
     // q = floor(e/9): e/9 lies at least 1/9 away from the next integer above, so rounding
     // e/9 − 1/2 + 1e-9 to the nearest integer gives it.
     let shifted = (e * (1.0 / 9.0) - 0.5 + 1e-9) + ROUNDING_SHIFT;
@@ -109,22 +109,30 @@ pub fn ten_ninths_power(deflection: f64) -> f64 {
     for (k, &value) in TWO_TO_NINTHS.iter().enumerate().skip(1) {
         two_s_ninths = if s == k as f64 { value } else { two_s_ninths };
     }
-    let z = (m - 1.0) / (m + 1.0);
-    let w = z * z;
-    let w2 = w * w;
-    let w4 = w2 * w2;
-    // Σ_{k=0}^{9} w^k/(2k + 1) and then Σ_{k=1}^{8} u^(k−1)/k!, each by Estrin's scheme.
-    let series = (estrin_pair(1.0, 1.0 / 3.0, 1.0 / 5.0, 1.0 / 7.0, w, w2)
-        + estrin_pair(1.0 / 9.0, 1.0 / 11.0, 1.0 / 13.0, 1.0 / 15.0, w, w2) * w4)
-        + ((1.0 / 17.0) + (1.0 / 19.0) * w) * (w4 * w4);
-    let u = (2.0 / 9.0) * z * series;
-    let c = INVERSE_FACTORIALS;
-    let p = estrin_pair(c[1], c[2], c[3], c[4], u, u * u)
-        + estrin_pair(c[5], c[6], c[7], c[8], u, u * u) * ((u * u) * (u * u));
-    let root_m = 1.0 + p * u;
+    let y = m - 1.0;
+    let (y2, r) = (y * y, NINTH_ROOT_GUESS);
+    let guess = (r[0] + r[1] * y) + (r[2] + r[3] * y) * y2 + (r[4] + r[5] * y) * (y2 * y2);
+    let t = 1.0 + y * guess;
+    let t2 = t * t;
+    let t4 = t2 * t2;
+    let epsilon = m / (t4 * t4 * t) - 1.0;
+    let root_m = t + t * (epsilon * ((1.0 / 9.0) + epsilon * (-4.0 / 81.0)));
     let root = two_power(shifted_integer(shifted)) * (two_s_ninths * root_m);
     if valid { deflection * root } else { 0.0 }
 }
+
+/// R(y) = Σ r_k y^k with 1 + y R(y) ≈ (1 + y)^(1/9) on [0, 1], within 4.2e-7 (relative): the
+/// Chebyshev interpolant of degree 5 of ((1 + y)^(1/9) − 1)/y, rounded to doubles (any
+/// coefficients this close serve: the correction step of [`ten_ninths_power`] removes the
+/// error; the test `ninth_root_guess_is_within_its_bound` checks the bound).
+const NINTH_ROOT_GUESS: [f64; 6] = [
+    0.11111029960554494,
+    -0.04932361315596584,
+    0.03036201799480478,
+    -0.018939010765402078,
+    0.00891970377274672,
+    -0.002070104326846215,
+];
 
 #[cfg(test)]
 mod tests {
@@ -175,6 +183,23 @@ mod tests {
         assert!(exp_nonpositive(f64::NAN).is_nan());
     }
 
+    /// The starting value of m^(1/9) is as close as its doc says, over [1, 2) (the correction's
+    /// omitted term rests on that bound).
+    #[test]
+    fn ninth_root_guess_is_within_its_bound() {
+        let r = NINTH_ROOT_GUESS;
+        let mut worst = 0.0f64;
+        for k in 0..=1_000_000 {
+            let y = k as f64 * 1e-6;
+            let guess =
+                1.0 + y * (r[0] + y * (r[1] + y * (r[2] + y * (r[3] + y * (r[4] + y * r[5])))));
+            let want = (1.0 + y).cbrt().cbrt();
+            worst = worst.max((guess / want - 1.0).abs());
+        }
+        println!("m^(1/9) starting value: worst relative error {worst:e}");
+        assert!(worst < 4.2e-7, "{worst:e}");
+    }
+
     /// δ^(10/9) against δ ∛∛δ over every binade from 1e-270 to 1 m (below, δ^(10/9) is subnormal) (1000 points per binade near
     /// the deflections of the model, 1e-12 to 1e-3 m) and on both sides of every mantissa
     /// boundary; zero, negative, subnormal and NaN give 0.
@@ -191,8 +216,9 @@ mod tests {
             for i in 0..per_binade {
                 check(d * (1.0 + i as f64 / per_binade as f64));
             }
-            check(d * std::f64::consts::SQRT_2);
-            check(f64::from_bits((d * std::f64::consts::SQRT_2).to_bits() + 1));
+            // Both ends of the binade (m = 1 and m just below 2).
+            check(d);
+            check(f64::from_bits((2.0 * d).to_bits() - 1));
             d *= 2.0;
         }
         println!("δ^(10/9): worst {worst} ulp against δ ∛∛δ");
