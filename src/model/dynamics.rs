@@ -294,7 +294,7 @@ impl Constants {
 
     /// Wheel–rail force P [N] and the Eq. 13 bracket (in external mode, the input force and
     /// that force^(2/3), so that "bracket ≤ 0" means contact lost in both modes).
-    #[inline]
+    #[inline(always)]
     pub fn wheel_rail(&self, inputs: &Inputs, y: &[f64], reference_z: f64) -> (f64, f64) {
         match self.wheel_rail_mode {
             WheelRailMode::Hertz => {
@@ -1291,6 +1291,8 @@ pub(super) fn derivatives(
     let (yr, zr, vyr, vzr) = (y[INNER_Y], y[INNER_Z], y[INNER_VY], y[INNER_VZ]);
     let omega_i = inputs.shaft_speed;
     let inner_surface_speed = omega_i * c.inner_radius;
+    // First, though used last: its division and square root then overlap the roller passes.
+    let (wheel_rail, bracket) = c.wheel_rail(inputs, y, reference_z);
 
     let rollers = &y[RING_STATES..layout.rollers_end()];
     let (radius, rest) = rollers.split_at(n);
@@ -1425,7 +1427,6 @@ pub(super) fn derivatives(
         -c.support_stiffness * (zo - inputs.frame_displacement[1])
             - c.support_damping * (vzo - inputs.frame_velocity[1]),
     ];
-    let (wheel_rail, bracket) = c.wheel_rail(inputs, y, reference_z);
 
     // Rings first: the outer ring's acceleration enters the roller equations. `carried` is
     // q̈_o + g ẑ, the acceleration of the roller frame less gravity [m/s²].
