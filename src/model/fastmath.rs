@@ -6,14 +6,18 @@
 //! multiply-adds (Rust never contracts a·b + c). A loop over these functions therefore
 //! vectorizes for any instruction set, and every instruction set computes the same bits: the
 //! baseline, AVX2 and AVX-512 copies of the model agree exactly (`fmi2::dispatch_unsafe`), and
-//! so do linux64 and win64 (no libm in them). The nine constants 2^(s/9) are correctly rounded
-//! (`fastmath_constants.rs`, written by `tools/fastmath_constants.py`); the nine-way choice
-//! among them is a chain of selects, not a table load.
+//! so do linux64 and win64 (no libm in them). The constants (`fastmath_constants.rs`, written
+//! by `tools/fastmath_constants.py` in exact arithmetic) are the nine correctly rounded 2^(s/9),
+//! whose nine-way choice is a chain of selects, not a table load, and the coefficients of two
+//! short polynomials. The polynomials are evaluated in Estrin's form, (a + b x) + (c + d x) x²,
+//! whose dependency chains are a few operations deep rather than one Horner step per term
+//! (without fused multiply-adds a Horner step costs two latencies), and whose order of
+//! operations is fixed, so every instruction set gives the same bits.
 //!
 //! Accuracy (tests below): e^x within 2 ulp of libm's `exp` on [−708, 0]; δ^(10/9) within
 //! 3 ulp of δ·∛∛δ (libm's `cbrt`, itself within 1 ulp) for δ from 1e-270 to 1 m.
 
-use super::fastmath_constants::TWO_TO_NINTHS;
+use super::fastmath_constants::{EXP_RATIONAL, NINTH_ROOT_GUESS, TWO_TO_NINTHS};
 
 /// 1.5 · 2^52: adding it rounds a double of magnitude below 2^51 to an integer, which then sits
 /// in the low bits of the sum.
@@ -27,28 +31,6 @@ const ONE_BITS: u64 = 0x3ff0_0000_0000_0000;
 /// exact for |k| < 2^21.
 const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
 const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
-
-/// 1/k! for k = 0..13.
-const INVERSE_FACTORIALS: [f64; 14] = {
-    let mut c = [1.0; 14];
-    let mut k = 1;
-    while k < 14 {
-        c[k] = c[k - 1] / k as f64;
-        k += 1;
-    }
-    c
-};
-
-/// a + b x + c x² + d x³ as (a + b x) + (c + d x) x², with x² given: one step of Estrin's
-/// scheme. The kernels' series are sums of these, so their dependency chains are a few
-/// operations deep rather than one Horner step per term; a chunk's lanes and the chunks in
-/// flight then keep the multipliers busy instead of waiting on the latency of the previous
-/// step (without fused multiply-adds a Horner step costs two latencies). The order of the
-/// operations is fixed by this expression, so every instruction set gives the same bits.
-#[inline(always)]
-fn estrin_pair(a: f64, b: f64, c: f64, d: f64, x: f64, x2: f64) -> f64 {
-    (a + b * x) + (c + d * x) * x2
-}
 
 /// The integer n = round(x) (|x| < 2^51) of `shifted` = x + ROUNDING_SHIFT.
 #[inline(always)]
@@ -65,31 +47,32 @@ fn two_power(n: i64) -> f64 {
 /// e^x for x ≤ 0 (the traction law's e^(−C v)); below −708 the result is e^(−708) ≈ 3e-308, and
 /// NaN gives NaN.
 ///
-/// x = k ln 2 + r with k = round(x / ln 2) and |r| ≤ ln2/2 (Cody–Waite, ln 2 in two parts);
-/// e^x = 2^k e^r with e^r by its Taylor series to r^13 (remainder below 5e-18).
+/// x = k ln 2 + r with k = round(x / ln 2) and |r| ≤ ln2/2 (Cody–Waite: r = hi − lo, hi = x −
+/// k ln2_hi exact, lo = k ln2_lo); e^x = 2^k e^r. e^r in the rational form of fdlibm's exp:
+/// with R(r) = r coth(r/2) = 2 + r² P(r²), c = r − r² P(r²), e^r = 1 + r + r c/(2 − c), here
+/// as 1 − ((lo − r c/(2 − c)) − hi). P is the degree-4 interpolant of (R − 2)/r² at Chebyshev
+/// nodes (`EXP_RATIONAL`, computed exactly by `tools/fastmath_constants.py`; within 9e-18 of R,
+/// which moves e^r by under 3e-18).
 #[inline(always)]
 pub fn exp_nonpositive(x: f64) -> f64 {
     let x = x.clamp(-708.0, 0.0);
     let shifted = x * std::f64::consts::LOG2_E + ROUNDING_SHIFT;
     let k = shifted - ROUNDING_SHIFT;
-    let r = (x - k * LN2_HI) - k * LN2_LO;
-    let c = INVERSE_FACTORIALS;
-    let (r2, r4) = (r * r, (r * r) * (r * r));
-    // Σ_{k=1}^{13} r^(k−1)/k! by Estrin's scheme: four chains of depth three instead of one of
-    // depth twelve (docs at `estrin_pair`).
-    let low = estrin_pair(c[1], c[2], c[3], c[4], r, r2)
-        + estrin_pair(c[5], c[6], c[7], c[8], r, r2) * r4;
-    let high = estrin_pair(c[9], c[10], c[11], c[12], r, r2) + c[13] * r4;
-    let p = low + high * (r4 * r4);
-    (1.0 + p * r) * two_power(shifted_integer(shifted))
+    let (hi, lo) = (x - k * LN2_HI, k * LN2_LO);
+    let r = hi - lo;
+    let (z, p) = (r * r, EXP_RATIONAL);
+    let z2 = z * z;
+    let c = r - z * ((p[0] + p[1] * z) + (p[2] + p[3] * z) * z2 + p[4] * (z2 * z2));
+    let e_r = 1.0 - ((lo - (r * c) / (2.0 - c)) - hi);
+    e_r * two_power(shifted_integer(shifted))
 }
 
 /// δ^(10/9) for normal δ > 0, else 0 (the Hertz line-contact exponent, Eq. 2); subnormal δ
 /// (below 2.2e-308 m) and NaN give 0.
 ///
 /// δ = 2^e m with m ∈ [1, 2); e = 9q + s with s ∈ 0..8; δ^(1/9) = 2^q · 2^(s/9) · m^(1/9).
-/// m^(1/9) starts from t = 1 + y R(y), y = m − 1 (exact), R of degree 5 ([`NINTH_ROOT_GUESS`]),
-/// within 4.2e-7 of it; then one correction, no iteration: with ε = m/t⁹ − 1 (|ε| < 3.8e-6),
+/// m^(1/9) starts from t = 1 + y R(y), y = m − 1 (exact), R of degree 5 (`NINTH_ROOT_GUESS`,
+/// interpolated at Chebyshev nodes by `tools/fastmath_constants.py`), within 4.2e-7 of it; then one correction, no iteration: with ε = m/t⁹ − 1 (|ε| < 3.8e-6),
 /// m^(1/9) = t (1 + ε)^(1/9) = t (1 + ε/9 − 4ε²/81 + …), whose first omitted term, 52ε³/2187,
 /// is below 1.3e-18. The rounding errors of t⁹ reach ε, and so the root, divided by nine. At
 /// m = 1 every step is exact, so powers of 2^9 come out exact.
@@ -120,19 +103,6 @@ pub fn ten_ninths_power(deflection: f64) -> f64 {
     let root = two_power(shifted_integer(shifted)) * (two_s_ninths * root_m);
     if valid { deflection * root } else { 0.0 }
 }
-
-/// R(y) = Σ r_k y^k with 1 + y R(y) ≈ (1 + y)^(1/9) on [0, 1], within 4.2e-7 (relative): the
-/// Chebyshev interpolant of degree 5 of ((1 + y)^(1/9) − 1)/y, rounded to doubles (any
-/// coefficients this close serve: the correction step of [`ten_ninths_power`] removes the
-/// error; the test `ninth_root_guess_is_within_its_bound` checks the bound).
-const NINTH_ROOT_GUESS: [f64; 6] = [
-    0.11111029960554494,
-    -0.04932361315596584,
-    0.03036201799480478,
-    -0.018939010765402078,
-    0.00891970377274672,
-    -0.002070104326846215,
-];
 
 #[cfg(test)]
 mod tests {
