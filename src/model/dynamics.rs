@@ -807,8 +807,11 @@ fn contact_geometry(
     let n = px.len();
     for j in 0..n {
         let (dx, dz) = (px[j] - yr, pz[j] - zr);
-        let dist = (dx * dx + dz * dz).sqrt();
-        let inverse = 1.0 / dist;
+        let squared = dx * dx + dz * dz;
+        // 1/dist as √q · (1/q): the root and the division run side by side, not one after the
+        // other (within 1.5 ulp of 1/dist, for the normal; δ uses the root itself).
+        let (dist, inverse_squared) = (squared.sqrt(), 1.0 / squared);
+        let inverse = dist * inverse_squared;
         let (nx, nz) = (dx * inverse, dz * inverse);
         let (rvx, rvz) = (vyr - vx[j], vzr - vz[j]);
         deflection[j] = ri + rb - dist - inner_reduction[j];
