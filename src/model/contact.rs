@@ -59,7 +59,7 @@ impl ContactLaws {
     /// Hertz line-contact load Q = K_c δ^(10/9) for δ > 0, else 0 (Eq. 2): δ [m] → Q [N].
     #[inline(always)]
     pub fn load(&self, deflection: f64) -> f64 {
-        self.stiffness * fastmath::ten_ninths_power(deflection)
+        fastmath::scaled_ten_ninths_power(deflection, self.stiffness)
     }
 
     /// Normal force of a damped contact N = max(Q + c δ̇, 0) [N] (Eq. 4), c the constant

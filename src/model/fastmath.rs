@@ -69,20 +69,33 @@ pub fn exp_nonpositive(x: f64) -> f64 {
 
 /// δ^(10/9) for normal δ > 0, else 0 (the Hertz line-contact exponent, Eq. 2); subnormal δ
 /// (below 2.2e-308 m) and NaN give 0.
+#[inline(always)]
+pub fn ten_ninths_power(deflection: f64) -> f64 {
+    scaled_ten_ninths_power(deflection, 1.0)
+}
+
+/// k δ^(10/9) for normal δ > 0, else 0 (k finite and positive: the contact stiffness).
 ///
 /// δ = 2^e m with m ∈ [1, 2); e = 9q + s with s ∈ 0..8; δ^(1/9) = 2^q · 2^(s/9) · m^(1/9).
 /// m^(1/9) starts from t = 1 + y R(y), y = m − 1 (exact), R of degree 5 (`NINTH_ROOT_GUESS`,
-/// interpolated at Chebyshev nodes by `tools/fastmath_constants.py`), within 4.2e-7 of it; then one correction, no iteration: with ε = m/t⁹ − 1 (|ε| < 3.8e-6),
-/// m^(1/9) = t (1 + ε)^(1/9) = t (1 + ε/9 − 4ε²/81 + …), whose first omitted term, 52ε³/2187,
-/// is below 1.3e-18. The rounding errors of t⁹ reach ε, and so the root, divided by nine. At
-/// m = 1 every step is exact, so powers of 2^9 come out exact.
+/// interpolated at Chebyshev nodes by `tools/fastmath_constants.py`), within 4.2e-7 of it;
+/// then one correction, no iteration: with x = (m − t⁹)/m = 1 − t⁹/m (|x| < 3.8e-6; m − t⁹
+/// is exact), m^(1/9) = t (1 − x)^(−1/9) = t (1 + x/9 + 5x²/81 + …), whose first omitted term,
+/// 190x³/4374, is below 2.4e-18. The rounding errors of t⁹ reach x, and so the root, divided
+/// by nine. At m = 1 every step is exact, so powers of 2^9 come out exact.
+///
+/// The kernel is on the critical path of every right-hand side (stage state → deflection →
+/// load → ring forces → derivatives → next stage), so it is arranged for latency: 1/m is
+/// divided beside the polynomial, and k δ 2^q 2^(s/9) is formed beside the root, which
+/// then takes a single multiplication.
 #[inline(always)]
-pub fn ten_ninths_power(deflection: f64) -> f64 {
+pub fn scaled_ten_ninths_power(deflection: f64, factor: f64) -> f64 {
     let valid = deflection >= f64::MIN_POSITIVE;
     let d = if valid { deflection } else { 1.0 };
     let bits = d.to_bits();
     let e = f64::from_bits((bits >> 52) | 0x4330_0000_0000_0000) - EXPONENT_SHIFT;
     let m = f64::from_bits((bits & MANTISSA_MASK) | ONE_BITS);
+    let inverse_m = 1.0 / m;
     // q = floor(e/9): e/9 lies at least 1/9 away from the next integer above, so rounding
     // e/9 − 1/2 + 1e-9 to the nearest integer gives it.
     let shifted = (e * (1.0 / 9.0) - 0.5 + 1e-9) + ROUNDING_SHIFT;
@@ -92,16 +105,16 @@ pub fn ten_ninths_power(deflection: f64) -> f64 {
     for (k, &value) in TWO_TO_NINTHS.iter().enumerate().skip(1) {
         two_s_ninths = if s == k as f64 { value } else { two_s_ninths };
     }
+    let scale = ((factor * d) * two_power(shifted_integer(shifted))) * two_s_ninths;
     let y = m - 1.0;
     let (y2, r) = (y * y, NINTH_ROOT_GUESS);
     let guess = (r[0] + r[1] * y) + (r[2] + r[3] * y) * y2 + (r[4] + r[5] * y) * (y2 * y2);
     let t = 1.0 + y * guess;
     let t2 = t * t;
     let t4 = t2 * t2;
-    let epsilon = m / (t4 * t4 * t) - 1.0;
-    let root_m = t + t * (epsilon * ((1.0 / 9.0) + epsilon * (-4.0 / 81.0)));
-    let root = two_power(shifted_integer(shifted)) * (two_s_ninths * root_m);
-    if valid { deflection * root } else { 0.0 }
+    let x = (m - t4 * t4 * t) * inverse_m;
+    let root_m = t + t * (x * ((1.0 / 9.0) + x * (5.0 / 81.0)));
+    if valid { scale * root_m } else { 0.0 }
 }
 
 #[cfg(test)]
