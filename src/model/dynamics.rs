@@ -546,9 +546,13 @@ const _: () = assert!(
     "the per-roller arrays hold whole chunks"
 );
 
-/// The race contacts of one evaluation (pass 4 of [`derivatives`]), per contact: the inner
-/// contact of roller j at index j, the outer one at N + j, so that the 2N contacts fill whole
-/// chunks but the last.
+/// The race contacts of one evaluation (pass 4 of [`derivatives`]), per contact: the outer
+/// contact of roller j at index j, the inner one at N + j, so that the 2N contacts fill whole
+/// chunks but the last. Outer first: every outer contact carries load (the rollers' weight and
+/// centrifugal force press them outwards), while the inner contacts outside the load zone do
+/// not, and the last chunk, which holds inner contacts only (N + 15, N + 16 for 17 rollers),
+/// is then skipped whenever those lack contact (with the outer contacts last, the last chunk
+/// was never skipped: RTF −3 %).
 #[derive(Debug, Clone)]
 struct ContactRows {
     /// (δ, δ̇, v_s) in, (N, F_t, dissipated power) out.
@@ -942,9 +946,9 @@ fn race_contacts(
         let (inner_reduction, inner_rate) = (&inner_defect.reduction[..n], &inner_defect.rate[..n]);
         let (outer_reduction, outer_rate) = (&outer_defect.reduction[..n], &outer_defect.rate[..n]);
         let [deflection, rate, slip] = &mut w.input;
-        let (deflection, outer_deflection) = deflection[..2 * n].split_at_mut(n);
-        let (rate, outer_rate_out) = rate[..2 * n].split_at_mut(n);
-        let (slip, outer_slip) = slip[..2 * n].split_at_mut(n);
+        let (outer_deflection, deflection) = deflection[..2 * n].split_at_mut(n);
+        let (outer_rate_out, rate) = rate[..2 * n].split_at_mut(n);
+        let (outer_slip, slip) = slip[..2 * n].split_at_mut(n);
         let (nx_out, nz_out, inverse_out) = (
             &mut w.inner_nx[..n],
             &mut w.inner_nz[..n],
@@ -996,9 +1000,9 @@ fn race_contacts(
     // 3. The forces and moments.
     {
         let [load, ft, power] = &w.output;
-        let (load, outer_load) = load[..2 * n].split_at(n);
-        let (ft, outer_ft) = ft[..2 * n].split_at(n);
-        let (power, outer_power) = power[..2 * n].split_at(n);
+        let (outer_load, load) = load[..2 * n].split_at(n);
+        let (outer_ft, ft) = ft[..2 * n].split_at(n);
+        let (outer_power, power) = power[..2 * n].split_at(n);
         let (nx, nz, inverse) = (&w.inner_nx[..n], &w.inner_nz[..n], &w.inner_inverse[..n]);
         let (sin, cos, inverse_radius) = (
             &rollers.sin[..n],
@@ -1500,8 +1504,8 @@ pub(super) fn derivatives(
     );
 
     if let Some(p) = probe {
-        p.inner_load[..n].copy_from_slice(&contacts.output[0][..n]);
-        p.outer_load[..n].copy_from_slice(&contacts.output[0][n..2 * n]);
+        p.inner_load[..n].copy_from_slice(&contacts.output[0][n..2 * n]);
+        p.outer_load[..n].copy_from_slice(&contacts.output[0][..n]);
         p.wheel_rail_force = wheel_rail;
         p.wheel_rail_bracket = bracket;
         p.support_force = support;
