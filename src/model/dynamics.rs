@@ -618,8 +618,6 @@ pub(super) struct Scratch {
     outer_defect: DefectRows,
     /// Angles into a defect zone, one per roller.
     defect_angle: [f64; MAX_ROLLERS],
-    /// Squared distance of roller j to roller j + 1 (cyclic).
-    pair_squared: [f64; MAX_ROLLERS],
     contacts: ContactRows,
     /// Force of the race contacts on roller j [N] and its spin moment [N·m].
     fy: [f64; MAX_ROLLERS],
@@ -644,7 +642,6 @@ impl Scratch {
             inner_defect: DefectRows::new(),
             outer_defect: DefectRows::new(),
             defect_angle: [0.0; MAX_ROLLERS],
-            pair_squared: [0.0; MAX_ROLLERS],
             contacts: ContactRows::new(),
             fy: z,
             fz: z,
@@ -1147,6 +1144,13 @@ fn defect_rows(
 /// Pass 2 of [`derivatives`]: centres p = r e_r and velocities ṙ e_r + r θ̇ e_θ relative to
 /// the outer ring, and 1/r. Each slice is its own argument, so the compiler knows they do not
 /// overlap and the loop vectorizes without run-time checks (as in the other per-roller passes).
+///
+/// Returns whether any two neighbouring rollers (cyclic) are closer than √`pair_limit` (their
+/// diameter, with a margin), from the centres as the loop forms them: roller j is compared
+/// with roller j − 1 of the previous iteration (a recurrence the vectorizer turns into a lane
+/// shift), not by reading the centres back. Read back, roller j + 1's centre straddled two
+/// stores that had just been made, which the processor cannot forward; those loads waited
+/// for the stores to reach the cache (9 % of an evaluation on the AVX-512 path).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn roller_centres(
@@ -1155,12 +1159,13 @@ fn roller_centres(
     orbital_rate: &[f64],
     sin: &[f64],
     cos: &[f64],
+    pair_limit: f64,
     px: &mut [f64],
     pz: &mut [f64],
     vx: &mut [f64],
     vz: &mut [f64],
     inverse_radius: &mut [f64],
-) {
+) -> bool {
     let n = radius.len();
     let (radial_rate, orbital_rate, sin, cos) =
         (&radial_rate[..n], &orbital_rate[..n], &sin[..n], &cos[..n]);
@@ -1171,30 +1176,24 @@ fn roller_centres(
         &mut vz[..n],
         &mut inverse_radius[..n],
     );
+    // The first roller has no predecessor in the loop: an infinitely distant one.
+    let (mut previous_x, mut previous_z) = (f64::INFINITY, f64::INFINITY);
+    let mut touching = false;
     for j in 0..n {
         let (r, rdot, thdot, s, co) = (radius[j], radial_rate[j], orbital_rate[j], sin[j], cos[j]);
-        px[j] = r * co;
-        pz[j] = r * s;
+        let (x, z) = (r * co, r * s);
+        px[j] = x;
+        pz[j] = z;
         vx[j] = rdot * co - r * thdot * s;
         vz[j] = rdot * s + r * thdot * co;
         inverse_radius[j] = 1.0 / r;
+        let (dx, dz) = (x - previous_x, z - previous_z);
+        touching |= dx * dx + dz * dz < pair_limit;
+        (previous_x, previous_z) = (x, z);
     }
-}
-
-/// Whether any two neighbouring rollers (cyclic) are closer than √`limit` (their diameter,
-/// with a margin): the squared distances in a loop that vectorizes, into `squared`, then one
-/// comparison each.
-#[inline(always)]
-fn any_pair_touching(px: &[f64], pz: &[f64], limit: f64, squared: &mut [f64]) -> bool {
-    let n = px.len();
-    let (pz, squared) = (&pz[..n], &mut squared[..n]);
-    for j in 0..n - 1 {
-        let (dx, dz) = (px[j + 1] - px[j], pz[j + 1] - pz[j]);
-        squared[j] = dx * dx + dz * dz;
-    }
-    let (dx, dz) = (px[0] - px[n - 1], pz[0] - pz[n - 1]);
-    squared[n - 1] = dx * dx + dz * dz;
-    squared.iter().any(|&s| s < limit)
+    // The pair that closes the ring: roller N − 1 and roller 0.
+    let (dx, dz) = (px[0] - previous_x, pz[0] - previous_z);
+    touching | (dx * dx + dz * dz < pair_limit)
 }
 
 /// The roller equations of motion in the outer ring's translating frame (Eqs. 28–29,
@@ -1319,7 +1318,6 @@ pub(super) fn derivatives(
         inner_defect,
         outer_defect,
         defect_angle,
-        pair_squared,
         contacts,
         fy,
         fz,
@@ -1351,12 +1349,14 @@ pub(super) fn derivatives(
         }
     }
     // Pass 2: roller centres and velocities relative to the outer ring, ṙ e_r + r θ̇ e_θ.
-    roller_centres(
+    let limit = c.roller_diameter * c.roller_diameter * (1.0 + 1e-12);
+    let pairs_touch = roller_centres(
         radius,
         radial_rate,
         orbital_rate,
         sin,
         cos,
+        limit,
         px,
         pz,
         vx,
@@ -1403,8 +1403,7 @@ pub(super) fn derivatives(
     // when a pair touches (a loop that vectorizes tells); without contact the pairs change
     // nothing.
     let mut pair_dissipated = 0.0;
-    let limit = c.roller_diameter * c.roller_diameter * (1.0 + 1e-12);
-    if any_pair_touching(px, pz, limit, pair_squared) {
+    if pairs_touch {
         for j in 0..n {
             let k = if j + 1 < n { j + 1 } else { 0 };
             let dissipated;

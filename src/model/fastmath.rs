@@ -68,8 +68,8 @@ pub fn exp_nonpositive(x: f64) -> f64 {
 }
 
 /// δ^(10/9) for normal δ > 0, else 0 (the Hertz line-contact exponent, Eq. 2); subnormal δ
-/// (below 2.2e-308 m) and NaN give 0.
-#[inline(always)]
+/// (below 2.2e-308 m) and NaN give 0. (The model takes [`scaled_ten_ninths_power`].)
+#[cfg(test)]
 pub fn ten_ninths_power(deflection: f64) -> f64 {
     scaled_ten_ninths_power(deflection, 1.0)
 }
