@@ -299,7 +299,7 @@ fn energy_is_bounded_without_traction_and_damping() {
 
 /// A state that blows up during a step is caught: the step is undone (state, counters and all)
 /// and reported as `Diverged`, never returned as data. Forced by an extreme but accepted input:
-/// the frame under the rigid Table 1 support jumps by 50 mm.
+/// the frame under the rigid Table 1 support jumps by 100 mm, the largest accepted value.
 #[test]
 fn diverging_step_is_undone_and_reported() {
     let mut model = Model::new(Parameters::default(), Inputs::default()).unwrap();
@@ -307,7 +307,7 @@ fn diverging_step_is_undone_and_reported() {
     let before = model.state().to_vec();
     let evaluations = model.rhs_evaluations();
     let mut inputs = *model.inputs();
-    inputs.frame_displacement[1] = 0.05;
+    inputs.frame_displacement[1] = 0.1;
     model.set_inputs(inputs).unwrap();
     match model.advance(1e-3) {
         Err(axle_box_bearing::model::ModelError::Diverged { cause, .. }) => {

@@ -62,9 +62,11 @@ fn instance_in(state: State) -> Fmu {
         State::StepFailed => {
             fmu.initialize();
             // After a first step (before it the bearing would settle on the new frame position)
-            // the frame jumps by 50 mm under the rigid default support: the step diverges.
+            // the frame jumps by 100 mm (the largest accepted value) under the rigid default
+            // support: the step diverges. (At 50 mm whether the step diverged or only lost the
+            // wheel contact depended on the realisation: the rounding of the kernels.)
             assert_eq!(fmu.step(0.0, 1e-5), OK);
-            assert_eq!(fmu.set_real("frameDisplacement.z", 0.05), OK);
+            assert_eq!(fmu.set_real("frameDisplacement.z", 0.1), OK);
             let status = fmu.step(1e-5, 1e-3);
             assert_eq!(status, DISCARD, "{}", fmu.last_message());
         }
@@ -1322,7 +1324,7 @@ fn divergence_keeps_the_last_good_state_and_recovers() {
     }
     let good = fmu.get_state();
     let before = fmu.reals();
-    assert_eq!(fmu.set_real("frameDisplacement.z", 0.05), OK);
+    assert_eq!(fmu.set_real("frameDisplacement.z", 0.1), OK);
     let feedthrough: Vec<u32> = [
         "frameDisplacement.z",
         "supportForce.y",

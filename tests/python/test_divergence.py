@@ -1,7 +1,9 @@
 """A diverging run is caught, undone and reported, never returned as data (docs/fmi.md: Refusals).
 
 The divergence is forced with an extreme but accepted input: the frame under the rigid Table 1
-support (2.5e9 N/m) jumps by 50 mm, which throws the housing against the rollers with ~1e8 N.
+support (2.5e9 N/m) jumps by 100 mm, the largest accepted value, which throws the housing
+against the rollers with ~2.5e8 N. (At 50 mm, whether the step diverged or only lost the wheel
+contact depended on the rounding of the kernels.)
 """
 
 from __future__ import annotations
@@ -32,7 +34,7 @@ def test_diverging_step_is_discarded_with_the_last_good_state(unzipdir, model_de
         for n in range(steps):
             slave.doStep(currentCommunicationPoint=n * STEP, communicationStepSize=STEP)
         before = slave.getReal(vrs)
-        slave.setReal([frame_z], [0.05])
+        slave.setReal([frame_z], [0.1])
         with pytest.raises(FMICallException) as failure:
             slave.doStep(currentCommunicationPoint=steps * STEP, communicationStepSize=1e-3)
         assert failure.value.status == fmi2Discard
@@ -62,7 +64,7 @@ def test_diverging_step_is_discarded_with_the_last_good_state(unzipdir, model_de
 
 
 def test_simulate_fmu_returns_the_results_up_to_the_divergence(fmu_path):
-    signal = np.array([(0.0, 0.0), (JUMP_AT, 0.0), (JUMP_AT + 1e-9, 0.05), (1.0, 0.05)],
+    signal = np.array([(0.0, 0.0), (JUMP_AT, 0.0), (JUMP_AT + 1e-9, 0.1), (1.0, 0.1)],
                       dtype=[("time", np.float64), ("frameDisplacement.z", np.float64)])
     result = simulate_fmu(str(fmu_path), stop_time=0.02, step_size=STEP, output_interval=STEP,
                           input=signal, output=["outerRing.acceleration.z", "wheelRailForce"])
