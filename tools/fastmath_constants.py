@@ -5,9 +5,7 @@ runs (the model takes nothing from libm):
 
 - TWO_TO_NINTHS, the correctly rounded 2^(s/9) of the δ^(10/9) kernel;
 - NINTH_ROOT_GUESS, the degree-5 interpolant of ((1 + y)^(1/9) − 1)/y on [0, 1] at Chebyshev
-  nodes, the starting value of m^(1/9);
-- EXP_RATIONAL, the degree-4 interpolant of (r coth(r/2) − 2)/r² on r² ∈ [0, 0.1202] at
-  Chebyshev nodes, from its Bernoulli series: the rational form of e^r for |r| ≤ ln2/2.
+  nodes, the starting value of m^(1/9).
 
 The interpolation nodes are the Chebyshev points rounded to six decimals (rationals), so that
 no platform's cosine enters. Any coefficients this close would serve; the unit tests in
@@ -16,8 +14,8 @@ fastmath.rs check the bounds that the kernels rest on.
     python3 tools/fastmath_constants.py            # rewrite the file
     python3 tools/fastmath_constants.py --check    # exit 1 if the file is not what this writes
 
-Python's float(Decimal) rounds correctly to nearest, so every constant is the double nearest
-to the exact value.
+Python's float(Decimal) and float(Fraction) round correctly to nearest, so every constant is
+the double nearest to the exact value.
 """
 
 import math
@@ -80,23 +78,6 @@ def ninth_root_guess() -> list[float]:
     return interpolant(nodes, values)
 
 
-def bernoulli(count: int) -> list[Fraction]:
-    b = [Fraction(1)]
-    for m in range(1, count + 1):
-        b.append(-sum(math.comb(m + 1, k) * b[k] for k in range(m)) / Fraction(m + 1))
-    return b
-
-
-def exp_rational() -> list[float]:
-    # (r coth(r/2) − 2)/r² = Σ_{n≥1} 2 B_2n z^(n−1)/(2n)! with z = r²; 30 terms leave less than
-    # 1e-60 at z ≤ 0.1202 (the series converges for z < 4π²).
-    b = bernoulli(60)
-    def f(z: Fraction) -> Fraction:
-        return sum(2 * b[2 * n] * z ** (n - 1) / math.factorial(2 * n) for n in range(1, 31))
-    nodes = chebyshev_nodes(Fraction(0), Fraction(1202, 10000), 5)
-    return interpolant(nodes, [f(z) for z in nodes])
-
-
 def render() -> str:
     two = Decimal(2)
     parts = [
@@ -111,10 +92,7 @@ def render() -> str:
               "r_k of R(y) = Σ r_k y^k, 1 + y R(y) ≈ (1 + y)^(1/9) on [0, 1].",
               ninth_root_guess()),
         "",
-        table("EXP_RATIONAL",
-              "p_k of Σ p_k z^k ≈ (r coth(r/2) − 2)/r², z = r² ∈ [0, 0.1202].",
-              exp_rational()),
-        "",
+
     ]
     return "\n".join(parts)
 

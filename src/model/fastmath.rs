@@ -8,8 +8,8 @@
 //! baseline, AVX2 and AVX-512 copies of the model agree exactly (`fmi2::dispatch_unsafe`), and
 //! so do linux64 and win64 (no libm in them). The constants (`fastmath_constants.rs`, written
 //! by `tools/fastmath_constants.py` in exact arithmetic) are the nine correctly rounded 2^(s/9),
-//! whose nine-way choice is a chain of selects, not a table load, and the coefficients of two
-//! short polynomials. The polynomials are evaluated in Estrin's form, (a + b x) + (c + d x) x²,
+//! whose nine-way choice is a chain of selects, not a table load, and the coefficients of a
+//! short polynomial. The polynomials are evaluated in Estrin's form, (a + b x) + (c + d x) x²,
 //! whose dependency chains are a few operations deep rather than one Horner step per term
 //! (without fused multiply-adds a Horner step costs two latencies), and whose order of
 //! operations is fixed, so every instruction set gives the same bits.
@@ -17,7 +17,7 @@
 //! Accuracy (tests below): e^x within 2 ulp of libm's `exp` on [−708, 0]; δ^(10/9) within
 //! 3 ulp of δ·∛∛δ (libm's `cbrt`, itself within 1 ulp) for δ from 1e-270 to 1 m.
 
-use super::fastmath_constants::{EXP_RATIONAL, NINTH_ROOT_GUESS, TWO_TO_NINTHS};
+use super::fastmath_constants::{NINTH_ROOT_GUESS, TWO_TO_NINTHS};
 
 /// 1.5 · 2^52: adding it rounds a double of magnitude below 2^51 to an integer, which then sits
 /// in the low bits of the sum.
@@ -47,24 +47,43 @@ fn two_power(n: i64) -> f64 {
 /// e^x for x ≤ 0 (the traction law's e^(−C v)); below −708 the result is e^(−708) ≈ 3e-308, and
 /// NaN gives NaN.
 ///
-/// x = k ln 2 + r with k = round(x / ln 2) and |r| ≤ ln2/2 (Cody–Waite: r = hi − lo, hi = x −
-/// k ln2_hi exact, lo = k ln2_lo); e^x = 2^k e^r. e^r in the rational form of fdlibm's exp:
-/// with R(r) = r coth(r/2) = 2 + r² P(r²), c = r − r² P(r²), e^r = 1 + r + r c/(2 − c), here
-/// as 1 − ((lo − r c/(2 − c)) − hi). P is the degree-4 interpolant of (R − 2)/r² at Chebyshev
-/// nodes (`EXP_RATIONAL`, computed exactly by `tools/fastmath_constants.py`; within 9e-18 of R,
-/// which moves e^r by under 3e-18).
+/// x = k ln 2 + r with k = round(x / ln 2) and |r| ≤ ln2/2 (Cody–Waite, ln 2 in two parts);
+/// e^x = 2^k e^r with e^r by its Taylor series to r^13 (remainder below 5e-18), in Estrin's
+/// form: no division, so that the traction, on the critical path of the right-hand side like
+/// the load, waits on nothing slow. (fdlibm's rational form, e^r = 1 + r + r c/(2 − c), takes
+/// nine operations fewer but a division, and ran 3 % slower on the AVX-512 path.)
 #[inline(always)]
 pub fn exp_nonpositive(x: f64) -> f64 {
     let x = x.clamp(-708.0, 0.0);
     let shifted = x * std::f64::consts::LOG2_E + ROUNDING_SHIFT;
     let k = shifted - ROUNDING_SHIFT;
-    let (hi, lo) = (x - k * LN2_HI, k * LN2_LO);
-    let r = hi - lo;
-    let (z, p) = (r * r, EXP_RATIONAL);
-    let z2 = z * z;
-    let c = r - z * ((p[0] + p[1] * z) + (p[2] + p[3] * z) * z2 + p[4] * (z2 * z2));
-    let e_r = 1.0 - ((lo - (r * c) / (2.0 - c)) - hi);
-    e_r * two_power(shifted_integer(shifted))
+    let r = (x - k * LN2_HI) - k * LN2_LO;
+    let c = INVERSE_FACTORIALS;
+    let (r2, r4) = (r * r, (r * r) * (r * r));
+    let low = estrin_pair(c[1], c[2], c[3], c[4], r, r2)
+        + estrin_pair(c[5], c[6], c[7], c[8], r, r2) * r4;
+    let high = estrin_pair(c[9], c[10], c[11], c[12], r, r2) + c[13] * r4;
+    let p = low + high * (r4 * r4);
+    (1.0 + p * r) * two_power(shifted_integer(shifted))
+}
+
+/// 1/k! for k = 0..13 (each a correctly rounded quotient of a correctly rounded one; the
+/// series' accuracy does not rest on their last bits).
+const INVERSE_FACTORIALS: [f64; 14] = {
+    let mut c = [1.0; 14];
+    let mut k = 1;
+    while k < 14 {
+        c[k] = c[k - 1] / k as f64;
+        k += 1;
+    }
+    c
+};
+
+/// a + b x + c x² + d x³ as (a + b x) + (c + d x) x², with x² given: one step of Estrin's
+/// scheme.
+#[inline(always)]
+fn estrin_pair(a: f64, b: f64, c: f64, d: f64, x: f64, x2: f64) -> f64 {
+    (a + b * x) + (c + d * x) * x2
 }
 
 /// δ^(10/9) for normal δ > 0, else 0 (the Hertz line-contact exponent, Eq. 2); subnormal δ
