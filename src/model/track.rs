@@ -155,18 +155,25 @@ impl TrackProfile {
     }
 
     /// The four samples around distance `x` and the fraction t ∈ [0, 1) between the middle two
-    /// (periodic indexing).
-    #[inline]
+    /// (periodic indexing). The sample count is a power of two ([`TrackProfile::generate`]), so
+    /// the period is taken with a mask: no `fmod` call and no integer division on the right-hand
+    /// side's path. The results are those of reducing u = x/Δx modulo N first (both exact).
+    #[inline(always)]
     fn neighbours(&self, x: f64) -> ([f64; 4], f64) {
         let n = self.values.len();
-        let u = (x / self.spacing).rem_euclid(n as f64);
-        let i = (u.floor() as usize).min(n - 1);
-        let v = |k: usize| self.values[k % n];
-        ([v(i + n - 1), v(i), v(i + 1), v(i + 2)], u - i as f64)
+        debug_assert!(n.is_power_of_two());
+        let u = x / self.spacing;
+        // ⌊u⌋ without `f64::floor` (a library call on the x86-64 baseline), exact for
+        // |u| < 2^51 samples (at 1 cm spacing, 2e11 km); beyond, an index still in range.
+        let nearest = elementary::nearest_integer(u);
+        let whole = if nearest > u { nearest - 1.0 } else { nearest };
+        let i = (whole as i64 as usize) & (n - 1);
+        let v = |k: usize| self.values[k & (n - 1)];
+        ([v(i + n - 1), v(i), v(i + 1), v(i + 2)], u - whole)
     }
 
     /// z at distance `x` [m] by periodic Catmull–Rom interpolation (C¹, exact at the samples).
-    #[inline]
+    #[inline(always)]
     pub fn at(&self, x: f64) -> f64 {
         let ([p0, p1, p2, p3], t) = self.neighbours(x);
         let t2 = t * t;
@@ -178,6 +185,7 @@ impl TrackProfile {
     }
 
     /// dz/dx at distance `x` [-]: the derivative of the interpolation of [`TrackProfile::at`].
+    #[inline(always)]
     pub fn slope(&self, x: f64) -> f64 {
         let ([p0, p1, p2, p3], t) = self.neighbours(x);
         0.5 * ((p2 - p0)
@@ -235,6 +243,52 @@ fn inverse_fft(re: &mut [f64], im: &mut [f64]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The masked period gives the samples and fractions of reducing x/Δx modulo N with
+    /// `rem_euclid` (the former formula): bit for bit at x ≥ 0 (that remainder is exact), and
+    /// the same samples at x < 0, where the remainder u + N rounded: the fraction is now exact,
+    /// and the former one within an ulp of N of it. Distances either side of zero and of
+    /// period boundaries.
+    #[test]
+    fn neighbours_are_those_of_the_remainder() {
+        let track = TrackProfile::generate(&TrackSpec {
+            roughness: 1.0,
+            seed: 3,
+            wavelength_min: 1.0,
+            wavelength_max: 100.0,
+            length: 200.0,
+        });
+        let n = track.values.len();
+        let old = |x: f64| {
+            let u = (x / track.spacing).rem_euclid(n as f64);
+            let i = (u.floor() as usize).min(n - 1);
+            let v = |k: usize| track.values[k % n];
+            ([v(i + n - 1), v(i), v(i + 1), v(i + 2)], u - i as f64)
+        };
+        let period = track.spacing * n as f64;
+        let mut rng = ChaCha20Rng::seed_from_u64(11);
+        for k in 0..200_000 {
+            let x = match k % 4 {
+                0 => (rng.random::<f64>() - 0.5) * 1e6,
+                1 => (rng.random::<f64>() - 0.5) * 10.0,
+                2 => {
+                    period * (rng.random::<f64>() * 20.0 - 10.0).round() + (k as f64 - 1e5) * 1e-12
+                }
+                _ => track.spacing * (k as f64 - 1e5),
+            };
+            let ((samples, t), (old_samples, old_t)) = (track.neighbours(x), old(x));
+            if x >= 0.0 {
+                assert_eq!((samples, t), (old_samples, old_t), "at x = {x}");
+            } else if (t - old_t).abs() > 0.5 {
+                // The old fraction rounded up to 1 and took the next sample pair.
+                assert!(1.0 - t <= n as f64 * f64::EPSILON, "at x = {x}");
+            } else {
+                assert_eq!(samples, old_samples, "at x = {x}");
+                assert!((t - old_t).abs() <= n as f64 * f64::EPSILON, "at x = {x}");
+                assert_eq!(t, x / track.spacing - (x / track.spacing).floor());
+            }
+        }
+    }
 
     /// The own inverse FFT against rustfft's (a test-only dependency) on random data.
     #[test]
