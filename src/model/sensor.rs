@@ -80,6 +80,7 @@ impl SensorChain {
 
     /// Time derivatives `dy` of the chain's states `y` (both [`SENSOR_STATES`] long) driven by
     /// the housing acceleration `input` (Y, Z) [m/s²].
+    #[inline(always)]
     pub fn derivatives(&self, input: [f64; 2], y: &[f64], dy: &mut [f64]) {
         for (axis, &a) in input.iter().enumerate() {
             let base = axis * 2 * SECTIONS;
