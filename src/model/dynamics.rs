@@ -388,7 +388,7 @@ impl AzimuthCache {
         // Whether any roller is that far, as a reduction that vectorizes; only then the loop
         // with the direct `sin_cos`. Without the test first, a wide instruction set if-converts
         // that loop and evaluates `sin_cos` for every roller and discards it (the AVX-512 copy
-        // did: 5 % of its time).
+        // did: RTF 1.66 with it, 1.42 without).
         let mut far = false;
         for j in 0..n {
             far |= (theta[j] - anchor[j]).abs() > ANCHOR_REACH;
@@ -1150,7 +1150,7 @@ fn defect_rows(
 /// with roller j − 1 of the previous iteration (a recurrence the vectorizer turns into a lane
 /// shift), not by reading the centres back. Read back, roller j + 1's centre straddled two
 /// stores that had just been made, which the processor cannot forward; those loads waited
-/// for the stores to reach the cache (9 % of an evaluation on the AVX-512 path).
+/// for the stores to reach the cache (RTF 1.19 with it, 1.11 without, on the AVX-512 path).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn roller_centres(

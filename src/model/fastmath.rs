@@ -51,7 +51,7 @@ fn two_power(n: i64) -> f64 {
 /// e^x = 2^k e^r with e^r by its Taylor series to r^13 (remainder below 5e-18), in Estrin's
 /// form: no division, so that the traction, on the critical path of the right-hand side like
 /// the load, waits on nothing slow. (fdlibm's rational form, e^r = 1 + r + r c/(2 − c), takes
-/// nine operations fewer but a division, and ran 3 % slower on the AVX-512 path.)
+/// fewer operations but a division, and ran 3 % slower on the AVX-512 path.)
 #[inline(always)]
 pub fn exp_nonpositive(x: f64) -> f64 {
     let x = x.clamp(-708.0, 0.0);
