@@ -224,6 +224,23 @@ mod tests {
             d *= 2.0;
         }
         println!("δ^(10/9): worst {worst} ulp against δ ∛∛δ");
+        // As the model calls it, with a contact stiffness as the factor, over the deflections
+        // the model meets.
+        let mut scaled_worst = 0.0f64;
+        for stiffness in [1e8, 3.7e9, 5e9, 2e11] {
+            let mut d = 1e-12f64;
+            while d < 1e-3 {
+                for i in 0..200 {
+                    let x = d * (1.0 + i as f64 / 200.0);
+                    let want = stiffness * (x * x.cbrt().cbrt());
+                    scaled_worst =
+                        scaled_worst.max(ulps(scaled_ten_ninths_power(x, stiffness), want));
+                }
+                d *= 2.0;
+            }
+        }
+        println!("k δ^(10/9): worst {scaled_worst} ulp against k δ ∛∛δ");
+        assert!(scaled_worst <= 4.0, "scaled: worst {scaled_worst} ulp");
         assert!(worst <= 4.0, "worst {worst} ulp");
         for bad in [0.0, -0.0, -1e-6, 1e-310, f64::NAN, f64::NEG_INFINITY] {
             assert_eq!(ten_ninths_power(bad), 0.0, "{bad}");
