@@ -174,6 +174,9 @@ pub(super) struct Constants {
     pub contact: ContactLaws,
     pub roller_radius: f64,
     pub roller_diameter: f64,
+    /// d_b² (1 + 1e-12): two rollers whose centres are closer than its square root may touch
+    /// (the margin keeps a touching pair from being missed by the squared-distance test).
+    pub pair_contact_limit: f64,
     pub inner_radius: f64,
     pub outer_radius: f64,
     pub pitch_radius: f64,
@@ -228,6 +231,9 @@ impl Constants {
             ),
             roller_radius: derived.roller_radius,
             roller_diameter: parameters.roller_diameter,
+            pair_contact_limit: parameters.roller_diameter
+                * parameters.roller_diameter
+                * (1.0 + 1e-12),
             inner_radius: derived.inner_radius,
             outer_radius: derived.outer_radius,
             pitch_radius: derived.pitch_radius,
@@ -747,7 +753,7 @@ fn roller_pair(
 ) -> (f64, f64, f64) {
     let (dx, dz) = (xk - xj, zk - zj);
     let squared = dx * dx + dz * dz;
-    if squared >= c.roller_diameter * c.roller_diameter * (1.0 + 1e-12) {
+    if squared >= c.pair_contact_limit {
         return (0.0, 0.0, 0.0);
     }
     let dist = squared.sqrt();
@@ -1349,14 +1355,13 @@ pub(super) fn derivatives(
         }
     }
     // Pass 2: roller centres and velocities relative to the outer ring, ṙ e_r + r θ̇ e_θ.
-    let limit = c.roller_diameter * c.roller_diameter * (1.0 + 1e-12);
     let pairs_touch = roller_centres(
         radius,
         radial_rate,
         orbital_rate,
         sin,
         cos,
-        limit,
+        c.pair_contact_limit,
         px,
         pz,
         vx,
