@@ -7,9 +7,8 @@
 //! vectorizes for any instruction set, and every instruction set computes the same bits: the
 //! baseline, AVX2 and AVX-512 copies of the model agree exactly (`fmi2::dispatch_unsafe`), and
 //! so do linux64 and win64 (no libm in them). The constants (`fastmath_constants.rs`, written
-//! by `tools/fastmath_constants.py` in exact arithmetic) are the nine correctly rounded 2^(s/9),
-//! whose nine-way choice is a chain of selects, not a table load, and the coefficients of a
-//! short polynomial. The polynomials are evaluated in Estrin's form, (a + b x) + (c + d x) x²,
+//! by `tools/fastmath_constants.py` in exact arithmetic) are the coefficients of short
+//! polynomials. The polynomials are evaluated in Estrin's form, (a + b x) + (c + d x) x²,
 //! whose dependency chains are a few operations deep rather than one Horner step per term
 //! (without fused multiply-adds a Horner step costs two latencies), and whose order of
 //! operations is fixed, so every instruction set gives the same bits.
@@ -17,7 +16,7 @@
 //! Accuracy (tests below): e^x within 2 ulp of libm's `exp` on [−708, 0]; δ^(10/9) within
 //! 3 ulp of δ·∛∛δ (libm's `cbrt`, itself within 1 ulp) for δ from 1e-270 to 1 m.
 
-use super::fastmath_constants::{NINTH_ROOT_GUESS, TWO_TO_NINTHS};
+use super::fastmath_constants::{EXP_SERIES, NINTH_ROOT_GUESS, TWO_NINTHS_GUESS};
 
 /// 1.5 · 2^52: adding it rounds a double of magnitude below 2^51 to an integer, which then sits
 /// in the low bits of the sum.
@@ -48,36 +47,27 @@ fn two_power(n: i64) -> f64 {
 /// NaN gives NaN.
 ///
 /// x = k ln 2 + r with k = round(x / ln 2) and |r| ≤ ln2/2 (Cody–Waite, ln 2 in two parts);
-/// e^x = 2^k e^r with e^r by its Taylor series to r^13 (remainder below 5e-18), in Estrin's
-/// form: no division, so that the traction, on the critical path of the right-hand side like
-/// the load, waits on nothing slow. (fdlibm's rational form, e^r = 1 + r + r c/(2 − c), takes
-/// fewer operations but a division, and ran 3 % slower on the AVX-512 path.)
+/// e^x = 2^k (1 + r P(r)), P of degree 10 (`EXP_SERIES`: (e^r − 1)/r interpolated at
+/// Chebyshev nodes of [−0.3466, 0.3466] by `tools/fastmath_constants.py`; interpolation error
+/// about 2e-17, two degrees fewer than the Taylor series to r^13 it replaced, for the same
+/// accuracy), in Estrin's form: no division, so that the traction, on the critical path of
+/// the right-hand side like the load, waits on nothing slow. (fdlibm's rational form,
+/// e^r = 1 + r + r c/(2 − c), takes fewer operations but a division, and ran 3 % slower on the
+/// AVX-512 path.)
 #[inline(always)]
 pub fn exp_nonpositive(x: f64) -> f64 {
     let x = x.clamp(-708.0, 0.0);
     let shifted = x * std::f64::consts::LOG2_E + ROUNDING_SHIFT;
     let k = shifted - ROUNDING_SHIFT;
     let r = (x - k * LN2_HI) - k * LN2_LO;
-    let c = INVERSE_FACTORIALS;
+    let c = EXP_SERIES;
     let (r2, r4) = (r * r, (r * r) * (r * r));
-    let low = estrin_pair(c[1], c[2], c[3], c[4], r, r2)
-        + estrin_pair(c[5], c[6], c[7], c[8], r, r2) * r4;
-    let high = estrin_pair(c[9], c[10], c[11], c[12], r, r2) + c[13] * r4;
+    let low = estrin_pair(c[0], c[1], c[2], c[3], r, r2)
+        + estrin_pair(c[4], c[5], c[6], c[7], r, r2) * r4;
+    let high = (c[8] + c[9] * r) + c[10] * r2;
     let p = low + high * (r4 * r4);
     (1.0 + p * r) * two_power(shifted_integer(shifted))
 }
-
-/// 1/k! for k = 0..13 (each a correctly rounded quotient of a correctly rounded one; the
-/// series' accuracy does not rest on their last bits).
-const INVERSE_FACTORIALS: [f64; 14] = {
-    let mut c = [1.0; 14];
-    let mut k = 1;
-    while k < 14 {
-        c[k] = c[k - 1] / k as f64;
-        k += 1;
-    }
-    c
-};
 
 /// a + b x + c x² + d x³ as (a + b x) + (c + d x) x², with x² given: one step of Estrin's
 /// scheme.
@@ -95,60 +85,70 @@ pub fn ten_ninths_power(deflection: f64) -> f64 {
 
 /// k δ^(10/9) for normal δ > 0, else 0 (k finite and positive: the contact stiffness).
 ///
-/// δ = 2^e m with m ∈ [1, 2); e = 9q + s with s ∈ 0..8; δ^(1/9) = 2^q · 2^(s/9) · m^(1/9).
-/// m^(1/9) starts from t = 1 + y R(y), y = m − 1 (exact), R of degree 5 (`NINTH_ROOT_GUESS`,
-/// interpolated at Chebyshev nodes by `tools/fastmath_constants.py`), within 4.2e-7 of it;
-/// then one correction, no iteration: with x = (m − t⁹)/m = 1 − t⁹/m (|x| < 3.8e-6; m − t⁹
-/// is exact), m^(1/9) = t (1 − x)^(−1/9) = t (1 + x/9 + 5x²/81 + …), whose first omitted term,
-/// 190x³/4374, is below 2.4e-18. The rounding errors of t⁹ reach x, and so the root, divided
-/// by nine. At m = 1 every step is exact, so powers of 2^9 come out exact.
+/// δ = 2^e m with m ∈ [1, 2); e = 9q + s with s ∈ 0..8; δ^(1/9) = 2^q M^(1/9) with
+/// M = 2^s m ∈ [1, 512) (exact: s added to m's exponent). M^(1/9) = 2^(s/9) m^(1/9) starts
+/// from t = (1 + y R(y)) (1 + s Q(s)), y = m − 1 (exact): R of degree 5 (`NINTH_ROOT_GUESS`,
+/// interpolated at Chebyshev nodes by `tools/fastmath_constants.py`) within 4.2e-7 of
+/// ((1 + y)^(1/9) − 1)/y's root, Q of degree 4 (`TWO_NINTHS_GUESS`) within 6e-8 of 2^(s/9)
+/// at every s, so t is within 4.9e-7 of M^(1/9). Then one correction, no iteration: with
+/// x = (M − t⁹)/M = 1 − t⁹/M (|x| < 4.5e-6; M − t⁹ is exact), M^(1/9) = t (1 − x)^(−1/9)
+/// = t (1 + x/9 + 5x²/81 + …), whose first omitted term, 190x³/4374, is below 4e-18. The
+/// correction absorbs every error of t, the rounding of its product included, so 2^(s/9) needs
+/// neither a table nor a nine-way choice: only the rounding errors of t⁹ reach x, and so the
+/// root, divided by nine. At δ = 2^(9q) (m = 1, s = 0) every step is exact, so those powers
+/// come out exact.
 ///
 /// The kernel is on the critical path of every right-hand side (stage state → deflection →
-/// load → ring forces → derivatives → next stage), so it is arranged for latency: 1/m is
-/// divided beside the polynomial, and k δ 2^q 2^(s/9) is formed beside the root, which
-/// then takes a single multiplication.
+/// load → ring forces → derivatives → next stage), so it is arranged for latency: 1/M is
+/// divided beside the polynomials, and k δ 2^q is formed beside the root, which then takes a
+/// single multiplication.
 #[inline(always)]
 pub fn scaled_ten_ninths_power(deflection: f64, factor: f64) -> f64 {
     let valid = deflection >= f64::MIN_POSITIVE;
     let d = if valid { deflection } else { 1.0 };
     let bits = d.to_bits();
     let e = f64::from_bits((bits >> 52) | 0x4330_0000_0000_0000) - EXPONENT_SHIFT;
-    let m = f64::from_bits((bits & MANTISSA_MASK) | ONE_BITS);
-    let inverse_m = 1.0 / m;
+    let m_bits = (bits & MANTISSA_MASK) | ONE_BITS;
+    let m = f64::from_bits(m_bits);
     // q = floor(e/9): e/9 lies at least 1/9 away from the next integer above, so rounding
     // e/9 − 1/2 + 1e-9 to the nearest integer gives it.
     let shifted = (e * (1.0 / 9.0) - 0.5 + 1e-9) + ROUNDING_SHIFT;
     let q = shifted - ROUNDING_SHIFT;
     let s = e - 9.0 * q;
-    let mut two_s_ninths = TWO_TO_NINTHS[0];
-    for (k, &value) in TWO_TO_NINTHS.iter().enumerate().skip(1) {
-        two_s_ninths = if s == k as f64 { value } else { two_s_ninths };
-    }
-    let scale = ((factor * d) * two_power(shifted_integer(shifted))) * two_s_ninths;
+    let big_m = f64::from_bits(m_bits + ((shifted_integer(s + ROUNDING_SHIFT) as u64) << 52));
+    let inverse_big_m = 1.0 / big_m;
+    let scale = (factor * d) * two_power(shifted_integer(shifted));
     let y = m - 1.0;
     let (y2, r) = (y * y, NINTH_ROOT_GUESS);
-    let guess = (r[0] + r[1] * y) + (r[2] + r[3] * y) * y2 + (r[4] + r[5] * y) * (y2 * y2);
-    let t = 1.0 + y * guess;
+    let root_guess = (r[0] + r[1] * y) + (r[2] + r[3] * y) * y2 + (r[4] + r[5] * y) * (y2 * y2);
+    let (s2, g) = (s * s, TWO_NINTHS_GUESS);
+    let two_guess = (g[0] + g[1] * s) + (g[2] + g[3] * s) * s2 + g[4] * (s2 * s2);
+    let t = (1.0 + y * root_guess) * (1.0 + s * two_guess);
     let t2 = t * t;
     let t4 = t2 * t2;
-    let x = (m - t4 * t4 * t) * inverse_m;
-    let root_m = t + t * (x * ((1.0 / 9.0) + x * (5.0 / 81.0)));
-    if valid { scale * root_m } else { 0.0 }
+    let x = (big_m - t4 * t4 * t) * inverse_big_m;
+    let root = t + t * (x * ((1.0 / 9.0) + x * (5.0 / 81.0)));
+    if valid { scale * root } else { 0.0 }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// The generated constants are what they claim (within 4 ulp of the project's own x^y,
-    /// itself within 2 ulp; the generator rounds correctly): a guard against an edited file.
+    /// The starting value of 2^(s/9) is as close as the kernel's doc says at every s = 0..8
+    /// (against the project's own x^y, within 2 ulp), and exactly 1 at s = 0.
     #[test]
-    fn generated_constants_are_the_powers() {
-        for (s, &v) in TWO_TO_NINTHS.iter().enumerate() {
-            let want = crate::model::elementary::pow(2.0, s as f64 / 9.0);
-            assert!((v - want).abs() <= 4.0 * f64::EPSILON * want, "2^({s}/9)");
+    fn two_ninths_guess_is_within_its_bound() {
+        let g = TWO_NINTHS_GUESS;
+        let mut worst = 0.0f64;
+        for s in 0..9 {
+            let s = s as f64;
+            let guess = 1.0 + s * (g[0] + s * (g[1] + s * (g[2] + s * (g[3] + s * g[4]))));
+            let want = crate::model::elementary::pow(2.0, s / 9.0);
+            worst = worst.max((guess / want - 1.0).abs());
         }
-        assert_eq!(TWO_TO_NINTHS[0], 1.0);
+        println!("2^(s/9) starting value: worst relative error {worst:e}");
+        assert!(worst < 6e-8, "{worst:e}");
     }
 
     fn ulps(a: f64, b: f64) -> f64 {

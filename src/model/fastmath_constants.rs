@@ -2,19 +2,6 @@
 //! arithmetic, rounded to doubles); do not edit. Unit tests in fastmath.rs and a
 //! Python test check them.
 
-/// 2^(s/9) for s = 0..8.
-pub const TWO_TO_NINTHS: [f64; 9] = [
-    f64::from_bits(0x3ff0_0000_0000_0000), // 1.0
-    f64::from_bits(0x3ff1_47ec_b884_4cd1), // 1.080059738892306
-    f64::from_bits(0x3ff2_aa1a_5aad_04f5), // 1.1665290395761165
-    f64::from_bits(0x3ff4_28a2_f98d_728b), // 1.2599210498948732
-    f64::from_bits(0x3ff5_c5cb_bc37_9085), // 1.360790000174377
-    f64::from_bits(0x3ff7_8408_50a2_07a0), // 1.4697344922755988
-    f64::from_bits(0x3ff9_65fe_a53d_6e3d), // 1.5874010519681996
-    f64::from_bits(0x3ffb_6e8a_eee1_7ed5), // 1.7144879657061456
-    f64::from_bits(0x3ffd_a0c4_012e_f44d), // 1.851749424574581
-];
-
 /// r_k of R(y) = Σ r_k y^k, 1 + y R(y) ≈ (1 + y)^(1/9) on [0, 1].
 pub const NINTH_ROOT_GUESS: [f64; 6] = [
     f64::from_bits(0x3fbc_71b9_7f12_eadd), // 0.111110299610043
@@ -23,4 +10,28 @@ pub const NINTH_ROOT_GUESS: [f64; 6] = [
     f64::from_bits(0xbf93_64bf_8aa8_db3a), // -0.01893901141940122
     f64::from_bits(0x3f82_447e_706f_4545), // 0.008919704252465474
     f64::from_bits(0xbf60_f552_dbe2_3596), // -0.0020701044405259756
+];
+
+/// q_k of Q(s) = Σ q_k s^k, 1 + s Q(s) ≈ 2^(s/9) at s = 0..8.
+pub const TWO_NINTHS_GUESS: [f64; 5] = [
+    f64::from_bits(0x3fb3_b75d_558f_abda), // 0.0770166715516746
+    f64::from_bits(0x3f68_4a74_153b_e268), // 0.002965189671041469
+    f64::from_bits(0x3f14_0b0b_14ec_7507), // 7.645850312739201e-05
+    f64::from_bits(0x3eb7_4ad0_bb6f_a52c), // 1.3883261382691859e-06
+    f64::from_bits(0x3e60_8ea9_733b_14cc), // 3.084032443099028e-08
+];
+
+/// p_k of P(r) = Σ p_k r^k, 1 + r P(r) ≈ e^r on [−ln2/2, ln2/2].
+pub const EXP_SERIES: [f64; 11] = [
+    f64::from_bits(0x3ff0_0000_0000_0000), // 1.0
+    f64::from_bits(0x3fe0_0000_0000_0005), // 0.5000000000000006
+    f64::from_bits(0x3fc5_5555_5555_5557), // 0.1666666666666667
+    f64::from_bits(0x3fa5_5555_5555_20a7), // 0.041666666666573086
+    f64::from_bits(0x3f81_1111_1111_00dc), // 0.008333333333326136
+    f64::from_bits(0x3f56_c16c_17f4_5e5b), // 0.001388888893250859
+    f64::from_bits(0x3f2a_01a0_1abe_7904), // 0.00019841269874815864
+    f64::from_bits(0x3efa_019a_6635_40b3), // 2.4801504321659336e-05
+    f64::from_bits(0x3ec7_1de0_232f_3198), // 2.755725540626134e-06
+    f64::from_bits(0x3e92_8a2c_811d_3c02), // 2.762636778134792e-07
+    f64::from_bits(0x3e5a_f4de_6a4a_c89f), // 2.510521447907775e-08
 ];
