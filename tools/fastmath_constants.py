@@ -5,9 +5,9 @@ runs (the model takes nothing from libm):
 
 - NINTH_ROOT_GUESS, the degree-5 interpolant of ((1 + y)^(1/9) − 1)/y on [0, 1] at Chebyshev
   nodes, the starting value of m^(1/9);
-- TWO_NINTHS_GUESS, the degree-4 interpolant of (2^(s/9) − 1)/s at s = 1, 3, 5, 7, 8 (of the
-  five-node sets from 1..8, the one whose 1 + s Q(s) is closest to 2^(s/9) at every s = 0..8:
-  within 6e-8), the starting value of the factor 2^(s/9);
+- TWO_NINTHS_GUESS, the degree-4 interpolant of (2^(s/9) − 1)/s at s = −4, −2, −1, 3, 4 (of the
+  five-node sets from −4..4 without 0, the one whose 1 + s Q(s) is closest to 2^(s/9) at every
+  s = −4..4: within 9e-8), the starting value of the factor 2^(s/9);
 - EXP_SERIES, the degree-10 interpolant of (e^r − 1)/r on [−ln2/2, ln2/2] at Chebyshev nodes
   (e^r = 1 + r P(r) after Cody–Waite reduction).
 
@@ -79,7 +79,7 @@ def ninth_root_guess() -> list[float]:
 
 
 def two_ninths_guess() -> list[float]:
-    nodes = [Fraction(s) for s in (1, 3, 5, 7, 8)]
+    nodes = [Fraction(s) for s in (-4, -2, -1, 3, 4)]
     values = [Fraction((Decimal(2).ln() * Decimal(s.numerator) / 9).exp() - 1) / s for s in nodes]
     return interpolant(nodes, values)
 
@@ -106,7 +106,7 @@ def render() -> str:
               ninth_root_guess()),
         "",
         table("TWO_NINTHS_GUESS",
-              "q_k of Q(s) = Σ q_k s^k, 1 + s Q(s) ≈ 2^(s/9) at s = 0..8.",
+              "q_k of Q(s) = Σ q_k s^k, 1 + s Q(s) ≈ 2^(s/9) at s = −4..4.",
               two_ninths_guess()),
         "",
         table("EXP_SERIES",

@@ -382,22 +382,20 @@ impl AzimuthCache {
         let n = theta.len();
         let (sin, cos) = (&mut sin[..n], &mut cos[..n]);
         let (anchor, sin_a, cos_a) = (&self.anchor[..n], &self.sin[..n], &self.cos[..n]);
+        // Whether any roller is that far, as a reduction in the same loop; only then the loop
+        // with the direct `sin_cos`. Without the test first, a wide instruction set if-converts
+        // that loop and evaluates `sin_cos` for every roller and discards it (the AVX-512 copy
+        // did: RTF 1.66 with it, 1.42 without).
+        let mut far = false;
         for j in 0..n {
             let d = theta[j] - anchor[j];
+            far |= d.abs() > ANCHOR_REACH;
             let d2 = d * d;
             let sin_d = d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
             let cos_d = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0));
             let (s, c) = (sin_a[j], cos_a[j]);
             sin[j] = s * cos_d + c * sin_d;
             cos[j] = c * cos_d - s * sin_d;
-        }
-        // Whether any roller is that far, as a reduction that vectorizes; only then the loop
-        // with the direct `sin_cos`. Without the test first, a wide instruction set if-converts
-        // that loop and evaluates `sin_cos` for every roller and discards it (the AVX-512 copy
-        // did: RTF 1.66 with it, 1.42 without).
-        let mut far = false;
-        for j in 0..n {
-            far |= (theta[j] - anchor[j]).abs() > ANCHOR_REACH;
         }
         if far {
             for j in 0..n {

@@ -85,14 +85,14 @@ pub fn ten_ninths_power(deflection: f64) -> f64 {
 
 /// k δ^(10/9) for normal δ > 0, else 0 (k finite and positive: the contact stiffness).
 ///
-/// δ = 2^e m with m ∈ [1, 2); e = 9q + s with s ∈ 0..8; δ^(1/9) = 2^q M^(1/9) with
-/// M = 2^s m ∈ [1, 512) (exact: s added to m's exponent). M^(1/9) = 2^(s/9) m^(1/9) starts
+/// δ = 2^e m with m ∈ [1, 2); e = 9q + s with q = round(e/9), s ∈ −4..4; δ^(1/9) = 2^q M^(1/9)
+/// with M = 2^s m ∈ [1/16, 32) (exact: s added to m's exponent). M^(1/9) = 2^(s/9) m^(1/9) starts
 /// from t = (1 + y R(y)) (1 + s Q(s)), y = m − 1 (exact): R of degree 5 (`NINTH_ROOT_GUESS`,
 /// interpolated at Chebyshev nodes by `tools/fastmath_constants.py`) within 4.2e-7 of
-/// ((1 + y)^(1/9) − 1)/y's root, Q of degree 4 (`TWO_NINTHS_GUESS`) within 6e-8 of 2^(s/9)
-/// at every s, so t is within 4.9e-7 of M^(1/9). Then one correction, no iteration: with
-/// x = (M − t⁹)/M = 1 − t⁹/M (|x| < 4.5e-6; M − t⁹ is exact), M^(1/9) = t (1 − x)^(−1/9)
-/// = t (1 + x/9 + 5x²/81 + …), whose first omitted term, 190x³/4374, is below 4e-18. The
+/// ((1 + y)^(1/9) − 1)/y's root, Q of degree 4 (`TWO_NINTHS_GUESS`) within 9e-8 of 2^(s/9)
+/// at every s, so t is within 5.1e-7 of M^(1/9). Then one correction, no iteration: with
+/// x = (M − t⁹)/M = 1 − t⁹/M (|x| < 4.6e-6; M − t⁹ is exact), M^(1/9) = t (1 − x)^(−1/9)
+/// = t (1 + x/9 + 5x²/81 + …), whose first omitted term, 190x³/4374, is below 5e-18. The
 /// correction absorbs every error of t, the rounding of its product included, so 2^(s/9) needs
 /// neither a table nor a nine-way choice: only the rounding errors of t⁹ reach x, and so the
 /// root, divided by nine. At δ = 2^(9q) (m = 1, s = 0) every step is exact, so those powers
@@ -110,12 +110,13 @@ pub fn scaled_ten_ninths_power(deflection: f64, factor: f64) -> f64 {
     let e = f64::from_bits((bits >> 52) | 0x4330_0000_0000_0000) - EXPONENT_SHIFT;
     let m_bits = (bits & MANTISSA_MASK) | ONE_BITS;
     let m = f64::from_bits(m_bits);
-    // q = floor(e/9): e/9 lies at least 1/9 away from the next integer above, so rounding
-    // e/9 − 1/2 + 1e-9 to the nearest integer gives it.
-    let shifted = (e * (1.0 / 9.0) - 0.5 + 1e-9) + ROUNDING_SHIFT;
+    // q = round(e/9): the fraction of e/9 is a ninth, never near a half.
+    let shifted = e * (1.0 / 9.0) + ROUNDING_SHIFT;
     let q = shifted - ROUNDING_SHIFT;
     let s = e - 9.0 * q;
-    let big_m = f64::from_bits(m_bits + ((shifted_integer(s + ROUNDING_SHIFT) as u64) << 52));
+    let big_m = f64::from_bits(
+        m_bits.wrapping_add((shifted_integer(s + ROUNDING_SHIFT) as u64).wrapping_shl(52)),
+    );
     let inverse_big_m = 1.0 / big_m;
     let scale = (factor * d) * two_power(shifted_integer(shifted));
     let y = m - 1.0;
@@ -135,20 +136,20 @@ pub fn scaled_ten_ninths_power(deflection: f64, factor: f64) -> f64 {
 mod tests {
     use super::*;
 
-    /// The starting value of 2^(s/9) is as close as the kernel's doc says at every s = 0..8
+    /// The starting value of 2^(s/9) is as close as the kernel's doc says at every s = −4..4
     /// (against the project's own x^y, within 2 ulp), and exactly 1 at s = 0.
     #[test]
     fn two_ninths_guess_is_within_its_bound() {
         let g = TWO_NINTHS_GUESS;
         let mut worst = 0.0f64;
-        for s in 0..9 {
+        for s in -4..=4 {
             let s = s as f64;
             let guess = 1.0 + s * (g[0] + s * (g[1] + s * (g[2] + s * (g[3] + s * g[4]))));
             let want = crate::model::elementary::pow(2.0, s / 9.0);
             worst = worst.max((guess / want - 1.0).abs());
         }
         println!("2^(s/9) starting value: worst relative error {worst:e}");
-        assert!(worst < 6e-8, "{worst:e}");
+        assert!(worst < 9e-8, "{worst:e}");
     }
 
     fn ulps(a: f64, b: f64) -> f64 {

@@ -12,13 +12,13 @@ pub const NINTH_ROOT_GUESS: [f64; 6] = [
     f64::from_bits(0xbf60_f552_dbe2_3596), // -0.0020701044405259756
 ];
 
-/// q_k of Q(s) = Σ q_k s^k, 1 + s Q(s) ≈ 2^(s/9) at s = 0..8.
+/// q_k of Q(s) = Σ q_k s^k, 1 + s Q(s) ≈ 2^(s/9) at s = −4..4.
 pub const TWO_NINTHS_GUESS: [f64; 5] = [
-    f64::from_bits(0x3fb3_b75d_558f_abda), // 0.0770166715516746
-    f64::from_bits(0x3f68_4a74_153b_e268), // 0.002965189671041469
-    f64::from_bits(0x3f14_0b0b_14ec_7507), // 7.645850312739201e-05
-    f64::from_bits(0x3eb7_4ad0_bb6f_a52c), // 1.3883261382691859e-06
-    f64::from_bits(0x3e60_8ea9_733b_14cc), // 3.084032443099028e-08
+    f64::from_bits(0x3fb3_b757_874a_861e), // 0.07701632550244894
+    f64::from_bits(0x3f68_4b94_49f6_971d), // 0.002965726496500744
+    f64::from_bits(0x3f13_f595_0162_038f), // 7.613870579527129e-05
+    f64::from_bits(0x3eb8_b4ff_4957_1c04), // 1.4726531721730085e-06
+    f64::from_bits(0x3e58_531f_42cf_9067), // 2.2654138277000533e-08
 ];
 
 /// p_k of P(r) = Σ p_k r^k, 1 + r P(r) ≈ e^r on [−ln2/2, ln2/2].
