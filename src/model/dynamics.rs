@@ -782,9 +782,10 @@ struct RingLoads {
 
 /// Step 1 of [`race_contacts`] for rollers 0..N, on slices the compiler knows to be disjoint
 /// (each its own argument), so that the loop vectorizes without run-time overlap checks.
+/// `DEFECTS`: whether the model has defects; without, the defect rows (all zero) are not read.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn contact_geometry(
+fn contact_geometry<const DEFECTS: bool>(
     (rings, rb, ri, ro): (&RingKinematics, f64, f64, f64),
     px: &[f64],
     pz: &[f64],
@@ -819,24 +820,45 @@ fn contact_geometry(
         let inverse = dist * inverse_squared;
         let (nx, nz) = (dx * inverse, dz * inverse);
         let (rvx, rvz) = (vyr - vx[j], vzr - vz[j]);
-        deflection[j] = ri + rb - dist - inner_reduction[j];
+        // x − 0 is x, so the rows without defects give the same bits as the rows of zeros.
+        deflection[j] = if DEFECTS {
+            ri + rb - dist - inner_reduction[j]
+        } else {
+            ri + rb - dist
+        };
         // δ̇_i = −n·(ṗ − ċ_r) − dδ_d/dt; v_s = t·(ċ_r − ṗ) + ω_i R_i + ω_b r_b, t = (−n_z, n_y)
-        rate[j] = nx * rvx + nz * rvz - inner_rate[j];
+        rate[j] = if DEFECTS {
+            nx * rvx + nz * rvz - inner_rate[j]
+        } else {
+            nx * rvx + nz * rvz
+        };
         slip[j] = -nz * rvx + nx * rvz + rings.inner_surface_speed + spin_rate[j] * rb;
         nx_out[j] = nx;
         nz_out[j] = nz;
-        inverse_out[j] = inverse;
-        outer_deflection[j] = radius[j] + rb - ro - outer_reduction[j];
-        outer_rate_out[j] = radial_rate[j] - outer_rate[j];
+        if DEFECTS {
+            // Read only by the defects' slope terms.
+            inverse_out[j] = inverse;
+        }
+        outer_deflection[j] = if DEFECTS {
+            radius[j] + rb - ro - outer_reduction[j]
+        } else {
+            radius[j] + rb - ro
+        };
+        outer_rate_out[j] = if DEFECTS {
+            radial_rate[j] - outer_rate[j]
+        } else {
+            radial_rate[j]
+        };
         outer_slip[j] = -(radius[j] * orbital_rate[j]) - spin_rate[j] * rb;
     }
 }
 
 /// Step 3 of [`race_contacts`] for rollers 0..N (each slice its own argument, as in
-/// [`contact_geometry`]).
+/// [`contact_geometry`]). Without `DEFECTS` the defects' slope terms (zero) are left out; the
+/// results differ from adding the zeros at most in the sign of a zero.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn contact_forces(
+fn contact_forces<const DEFECTS: bool>(
     (rb, ri): (f64, f64),
     load: &[f64],
     ft: &[f64],
@@ -870,24 +892,39 @@ fn contact_forces(
         // Inner contact: N along +n on the roller, the traction and the tangential force of
         // a defect's slope (energy-consistent defects) along t = (−n_z, n_y).
         let (load_i, ft_i) = (load[j], ft[j]);
-        let tangential = ft_i + load_i * inner_slope[j] * inverse[j];
+        let tangential = if DEFECTS {
+            ft_i + load_i * inner_slope[j] * inverse[j]
+        } else {
+            ft_i
+        };
         let fy_i = load_i * nx[j] - tangential * nz[j];
         let fz_i = load_i * nz[j] + tangential * nx[j];
         // Outer contact: N along −e_r, the tangential force along e_θ.
         let (load_o, ft_o) = (outer_load[j], outer_ft[j]);
-        let tangential = ft_o + load_o * outer_slope[j] * inverse_radius[j];
+        let tangential = if DEFECTS {
+            ft_o + load_o * outer_slope[j] * inverse_radius[j]
+        } else {
+            ft_o
+        };
         let fy_o = -load_o * cos[j] - tangential * sin[j];
         let fz_o = -load_o * sin[j] + tangential * cos[j];
         fy[j] = fy_i + fy_o;
         fz[j] = fz_i + fz_o;
-        moment[j] =
-            -(rb * ft_i) + rb * ft_o + load_i * inner_spin_slope[j] + load_o * outer_spin_slope[j];
+        moment[j] = if DEFECTS {
+            -(rb * ft_i) + rb * ft_o + load_i * inner_spin_slope[j] + load_o * outer_spin_slope[j]
+        } else {
+            -(rb * ft_i) + rb * ft_o
+        };
         // The rings get the opposite forces.
         inner_fy[j] = -fy_i;
         inner_fz[j] = -fz_i;
         outer_fy[j] = -fy_o;
         outer_fz[j] = -fz_o;
-        inner_torque[j] = load_i * inner_ring_slope[j] - ri * ft_i;
+        inner_torque[j] = if DEFECTS {
+            load_i * inner_ring_slope[j] - ri * ft_i
+        } else {
+            -(ri * ft_i)
+        };
         dissipated[j] = power[j] + outer_power[j];
     }
 }
@@ -908,6 +945,14 @@ struct RollerRows<'a> {
     vz: &'a [f64],
 }
 
+/// `f::<true>(args)` if `defects`, else `f::<false>(args)`: the call of a pass with a
+/// compile-time choice of whether the model has defects, written once.
+macro_rules! with_defects {
+    ($defects:expr, $f:ident($($arg:expr),* $(,)?)) => {
+        if $defects { $f::<true>($($arg),*) } else { $f::<false>($($arg),*) }
+    };
+}
+
 /// The race contacts of all rollers (pass 4 of [`derivatives`]): loads, the forces and moment
 /// on each roller, and the loads on the rings. Positions and velocities are relative to the
 /// outer-ring centre (the roller frame of docs/model.md §8), so the outer race is centred at the
@@ -924,12 +969,15 @@ struct RollerRows<'a> {
 ///    bearing carry load);
 /// 3. the forces and moments of every roller (vectorizes);
 /// 4. the ring sums, lane by lane in a fixed order ([`chunked_sum`]).
+///
+/// Steps 1 and 3 come in two copies, with and without the defect rows (`defects`: whether the
+/// model has any), so that a healthy bearing does not read and add rows of zeros.
 #[inline(always)]
 fn race_contacts(
     c: &Constants,
     rings: &RingKinematics,
     rollers: &RollerRows,
-    [inner_defect, outer_defect]: [&DefectRows; 2],
+    (defects, [inner_defect, outer_defect]): (bool, [&DefectRows; 2]),
     work: &mut ContactRows,
     [fy, fz, moment]: [&mut [f64]; 3],
 ) -> RingLoads {
@@ -955,29 +1003,32 @@ fn race_contacts(
             &mut w.inner_nz[..n],
             &mut w.inner_inverse[..n],
         );
-        contact_geometry(
-            (rings, rb, ri, ro),
-            px,
-            pz,
-            vx,
-            vz,
-            spin_rate,
-            radius,
-            radial_rate,
-            orbital_rate,
-            inner_reduction,
-            inner_rate,
-            outer_reduction,
-            outer_rate,
-            deflection,
-            rate,
-            slip,
-            outer_deflection,
-            outer_rate_out,
-            outer_slip,
-            nx_out,
-            nz_out,
-            inverse_out,
+        with_defects!(
+            defects,
+            contact_geometry(
+                (rings, rb, ri, ro),
+                px,
+                pz,
+                vx,
+                vz,
+                spin_rate,
+                radius,
+                radial_rate,
+                orbital_rate,
+                inner_reduction,
+                inner_rate,
+                outer_reduction,
+                outer_rate,
+                deflection,
+                rate,
+                slip,
+                outer_deflection,
+                outer_rate_out,
+                outer_slip,
+                nx_out,
+                nz_out,
+                inverse_out,
+            )
         );
     }
 
@@ -1031,34 +1082,37 @@ fn race_contacts(
             &outer_defect.slope_azimuth[..n],
             &outer_defect.slope_spin[..n],
         );
-        contact_forces(
-            (rb, ri),
-            load,
-            ft,
-            power,
-            outer_load,
-            outer_ft,
-            outer_power,
-            nx,
-            nz,
-            inverse,
-            sin,
-            cos,
-            inverse_radius,
-            inner_slope,
-            inner_ring_slope,
-            inner_spin_slope,
-            outer_slope,
-            outer_spin_slope,
-            fy,
-            fz,
-            moment,
-            inner_fy,
-            inner_fz,
-            outer_fy,
-            outer_fz,
-            inner_torque,
-            dissipated,
+        with_defects!(
+            defects,
+            contact_forces(
+                (rb, ri),
+                load,
+                ft,
+                power,
+                outer_load,
+                outer_ft,
+                outer_power,
+                nx,
+                nz,
+                inverse,
+                sin,
+                cos,
+                inverse_radius,
+                inner_slope,
+                inner_ring_slope,
+                inner_spin_slope,
+                outer_slope,
+                outer_spin_slope,
+                fy,
+                fz,
+                moment,
+                inner_fy,
+                inner_fz,
+                outer_fy,
+                outer_fz,
+                inner_torque,
+                dissipated,
+            )
         );
     }
 
@@ -1369,7 +1423,8 @@ pub(super) fn derivatives(
     // Pass 3: defect terms. Without defects the rows keep the zeros of `Scratch::new` (a
     // model's defects never change, and each model has its own scratch); with defects they are
     // a function of this state alone (`defect_rows` clears what the last evaluation set).
-    if c.defects != Defects::default() {
+    let has_defects = c.defects != Defects::default();
+    if has_defects {
         defect_rows(
             c,
             (y[INNER_ANGLE], omega_i),
@@ -1398,7 +1453,7 @@ pub(super) fn derivatives(
             vx,
             vz,
         },
-        [inner_defect, outer_defect],
+        (has_defects, [inner_defect, outer_defect]),
         contacts,
         [fy, fz, moment],
     );

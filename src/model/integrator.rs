@@ -75,14 +75,30 @@ pub fn rk4_step<F: RightHandSide>(y: &mut [f64], h: f64, work: &mut Rk4Workspace
             2 => (h, &*k3),
             _ => break,
         };
-        for ((s, &y), &slope) in stage.iter_mut().zip(y.iter()).zip(previous.iter()) {
-            *s = y + factor * slope;
-        }
+        stage_state(stage, y, factor, previous);
     }
-    let sixth = h / 6.0;
-    let slopes = k1.iter().zip(k2.iter()).zip(k3.iter()).zip(k4.iter());
-    for (y, (((&k1, &k2), &k3), &k4)) in y.iter_mut().zip(slopes) {
-        *y += sixth * (k1 + 2.0 * (k2 + k3) + k4);
+    combine(y, h / 6.0, [k1, k2, k3, k4]);
+}
+
+/// stage ← y + factor · slope. The slices are arguments of their own, so the compiler knows
+/// they do not overlap and vectorizes the loop without run-time overlap checks (taken from
+/// the workspace's fields inside one function, they were checked on every stage).
+#[inline(always)]
+fn stage_state(stage: &mut [f64], y: &[f64], factor: f64, slope: &[f64]) {
+    let n = stage.len();
+    let (y, slope) = (&y[..n], &slope[..n]);
+    for j in 0..n {
+        stage[j] = y[j] + factor * slope[j];
+    }
+}
+
+/// y ← y + sixth (k1 + 2 (k2 + k3) + k4), the slices as in [`stage_state`].
+#[inline(always)]
+fn combine(y: &mut [f64], sixth: f64, [k1, k2, k3, k4]: [&[f64]; 4]) {
+    let n = y.len();
+    let (k1, k2, k3, k4) = (&k1[..n], &k2[..n], &k3[..n], &k4[..n]);
+    for j in 0..n {
+        y[j] += sixth * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]);
     }
 }
 
