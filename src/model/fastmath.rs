@@ -13,8 +13,10 @@
 //! (without fused multiply-adds a Horner step costs two latencies), and whose order of
 //! operations is fixed, so every instruction set gives the same bits.
 //!
-//! Accuracy (tests below): e^x within 2 ulp of libm's `exp` on [−708, 0]; δ^(10/9) within
-//! 3 ulp of δ·∛∛δ (libm's `cbrt`, itself within 1 ulp) for δ from 1e-270 to 1 m.
+//! Accuracy (tests below; measured 2026-12-19): e^x within 1 ulp of libm's `exp` on [−708, 0]
+//! (the test allows 2); δ^(10/9) within 1.74 ulp of δ·∛∛δ (libm's `cbrt`, itself within 1 ulp)
+//! for δ from 1e-270 to 1 m, and k δ^(10/9) as the model calls it within 1.99 ulp (the test
+//! allows 4).
 
 use super::fastmath_constants::{EXP_SERIES, NINTH_ROOT_GUESS, TWO_NINTHS_GUESS};
 
