@@ -50,9 +50,9 @@ fn two_power(n: i64) -> f64 {
 ///
 /// x = k ln 2 + r with k = round(x / ln 2) and |r| ≤ ln2/2 (Cody–Waite, ln 2 in two parts);
 /// e^x = 2^k (1 + r P(r)), P of degree 10 (`EXP_SERIES`: (e^r − 1)/r interpolated at
-/// Chebyshev nodes of [−0.3466, 0.3466] by `tools/fastmath_constants.py`; interpolation error
-/// about 2e-17, two degrees fewer than the Taylor series to r^13 it replaced, for the same
-/// accuracy), in Estrin's form: no division, so that the traction, on the critical path of
+/// Chebyshev nodes of [−0.3466, 0.3466] by `tools/fastmath_constants.py`; 1 + r P(r) with the
+/// rounded coefficients, evaluated exactly, is within 9.8e-18 of e^r there: two degrees fewer
+/// than the Taylor series to r^13 it replaced, for the same accuracy), in Estrin's form: no division, so that the traction, on the critical path of
 /// the right-hand side like the load, waits on nothing slow. (fdlibm's rational form,
 /// e^r = 1 + r + r c/(2 − c), takes fewer operations but a division, and ran 3 % slower on the
 /// AVX-512 path.)
@@ -90,9 +90,9 @@ pub fn ten_ninths_power(deflection: f64) -> f64 {
 /// δ = 2^e m with m ∈ [1, 2); e = 9q + s with q = round(e/9), s ∈ −4..4; δ^(1/9) = 2^q M^(1/9)
 /// with M = 2^s m ∈ [1/16, 32) (exact: s added to m's exponent). M^(1/9) = 2^(s/9) m^(1/9) starts
 /// from t = (1 + y R(y)) (1 + s Q(s)), y = m − 1 (exact): R of degree 5 (`NINTH_ROOT_GUESS`,
-/// interpolated at Chebyshev nodes by `tools/fastmath_constants.py`) within 4.2e-7 of
-/// ((1 + y)^(1/9) − 1)/y's root, Q of degree 4 (`TWO_NINTHS_GUESS`) within 9e-8 of 2^(s/9)
-/// at every s, so t is within 5.1e-7 of M^(1/9). Then one correction, no iteration: with
+/// interpolated at Chebyshev nodes by `tools/fastmath_constants.py`), 1 + y R(y) within
+/// 4.2e-7 of m^(1/9); Q of degree 4 (`TWO_NINTHS_GUESS`, interpolated at five integers),
+/// 1 + s Q(s) within 9e-8 of 2^(s/9) at every s; so t is within 5.1e-7 of M^(1/9). Then one correction, no iteration: with
 /// x = (M − t⁹)/M = 1 − t⁹/M (|x| < 4.6e-6; M − t⁹ is exact), M^(1/9) = t (1 − x)^(−1/9)
 /// = t (1 + x/9 + 5x²/81 + …), whose first omitted term, 190x³/4374, is below 5e-18. The
 /// correction absorbs every error of t, the rounding of its product included, so 2^(s/9) needs
