@@ -52,10 +52,10 @@ fn two_power(n: i64) -> f64 {
 /// e^x = 2^k (1 + r P(r)), P of degree 10 (`EXP_SERIES`: (e^r − 1)/r interpolated at
 /// Chebyshev nodes of [−0.3466, 0.3466] by `tools/fastmath_constants.py`; 1 + r P(r) with the
 /// rounded coefficients, evaluated exactly, is within 9.8e-18 of e^r there: two degrees fewer
-/// than the Taylor series to r^13 it replaced, for the same accuracy), in Estrin's form: no division, so that the traction, on the critical path of
-/// the right-hand side like the load, waits on nothing slow. (fdlibm's rational form,
-/// e^r = 1 + r + r c/(2 − c), takes fewer operations but a division, and ran 3 % slower on the
-/// AVX-512 path.)
+/// than the Taylor series to r^13 it replaced, for the same accuracy), in Estrin's form: no
+/// division, so that the traction, on the critical path of the right-hand side like the load,
+/// waits on nothing slow. (fdlibm's rational form, e^r = 1 + r + r c/(2 − c), takes fewer
+/// operations but a division, and ran 3 % slower on the AVX-512 path.)
 #[inline(always)]
 pub fn exp_nonpositive(x: f64) -> f64 {
     let x = x.clamp(-708.0, 0.0);
