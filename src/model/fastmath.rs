@@ -92,12 +92,12 @@ pub fn ten_ninths_power(deflection: f64) -> f64 {
 /// from t = (1 + y R(y)) (1 + s Q(s)), y = m − 1 (exact): R of degree 5 (`NINTH_ROOT_GUESS`,
 /// interpolated at Chebyshev nodes by `tools/fastmath_constants.py`), 1 + y R(y) within
 /// 4.2e-7 of m^(1/9); Q of degree 4 (`TWO_NINTHS_GUESS`, interpolated at five integers),
-/// 1 + s Q(s) within 9e-8 of 2^(s/9) at every s; so t is within 5.1e-7 of M^(1/9). Then one correction, no iteration: with
-/// x = (M − t⁹)/M = 1 − t⁹/M (|x| < 4.6e-6; M − t⁹ is exact), M^(1/9) = t (1 − x)^(−1/9)
-/// = t (1 + x/9 + 5x²/81 + …), whose first omitted term, 190x³/4374, is below 5e-18. The
-/// correction absorbs every error of t, the rounding of its product included, so 2^(s/9) needs
-/// neither a table nor a nine-way choice: only the rounding errors of t⁹ reach x, and so the
-/// root, divided by nine. At δ = 2^(9q) (m = 1, s = 0) every step is exact, so those powers
+/// 1 + s Q(s) within 9e-8 of 2^(s/9) at every s; so t is within 5.1e-7 of M^(1/9). Then one
+/// correction, no iteration: with x = (M − t⁹)/M = 1 − t⁹/M (|x| < 4.6e-6; M − t⁹ is exact),
+/// M^(1/9) = t (1 − x)^(−1/9) = t (1 + x/9 + 5x²/81 + …), whose first omitted term,
+/// 190x³/4374, is below 5e-18. The correction absorbs every error of t, the rounding of its
+/// product included, so 2^(s/9) needs neither a table nor a nine-way choice: only the rounding
+/// errors of t⁹ reach x, and so the root, divided by nine. At δ = 2^(9q) (m = 1, s = 0) every step is exact, so those powers
 /// come out exact.
 ///
 /// The kernel is on the critical path of every right-hand side (stage state → deflection →
