@@ -97,8 +97,8 @@ pub fn ten_ninths_power(deflection: f64) -> f64 {
 /// M^(1/9) = t (1 − x)^(−1/9) = t (1 + x/9 + 5x²/81 + …), whose first omitted term,
 /// 190x³/4374, is below 5e-18. The correction absorbs every error of t, the rounding of its
 /// product included, so 2^(s/9) needs neither a table nor a nine-way choice: only the rounding
-/// errors of t⁹ reach x, and so the root, divided by nine. At δ = 2^(9q) (m = 1, s = 0) every step is exact, so those powers
-/// come out exact.
+/// errors of t⁹ reach x, and so the root, divided by nine. At δ = 2^(9q) (m = 1, s = 0) every
+/// step is exact, so those powers come out exact.
 ///
 /// The kernel is on the critical path of every right-hand side (stage state → deflection →
 /// load → ring forces → derivatives → next stage), so it is arranged for latency: 1/M is
@@ -123,9 +123,9 @@ pub fn scaled_ten_ninths_power(deflection: f64, factor: f64) -> f64 {
     let scale = (factor * d) * two_power(shifted_integer(shifted));
     let y = m - 1.0;
     let (y2, r) = (y * y, NINTH_ROOT_GUESS);
-    let root_guess = (r[0] + r[1] * y) + (r[2] + r[3] * y) * y2 + (r[4] + r[5] * y) * (y2 * y2);
+    let root_guess = estrin_pair(r[0], r[1], r[2], r[3], y, y2) + (r[4] + r[5] * y) * (y2 * y2);
     let (s2, g) = (s * s, TWO_NINTHS_GUESS);
-    let two_guess = (g[0] + g[1] * s) + (g[2] + g[3] * s) * s2 + g[4] * (s2 * s2);
+    let two_guess = estrin_pair(g[0], g[1], g[2], g[3], s, s2) + g[4] * (s2 * s2);
     let t = (1.0 + y * root_guess) * (1.0 + s * two_guess);
     let t2 = t * t;
     let t4 = t2 * t2;
