@@ -1134,13 +1134,22 @@ fn race_contacts(
 }
 
 /// The angle into a race defect's zone, `angle_of(θ_j)`, of every roller, in a loop that
-/// vectorizes.
+/// vectorizes, and how many of them lie inside the zone (angle ≤ `extent`): mostly none, and
+/// then the caller skips its scan of the rollers (N compares and branches, one by one).
 #[inline(always)]
-fn race_angles(azimuth: &[f64], angle: &mut [f64], angle_of: impl Fn(f64) -> f64) {
+fn race_angles(
+    azimuth: &[f64],
+    angle: &mut [f64],
+    extent: f64,
+    angle_of: impl Fn(f64) -> f64,
+) -> usize {
     let angle = &mut angle[..azimuth.len()];
+    let mut inside = 0;
     for (a, &theta) in angle.iter_mut().zip(azimuth) {
         *a = angle_of(theta);
+        inside += usize::from(*a <= extent);
     }
+    inside
 }
 
 /// Pass 3 of [`derivatives`], and the defects' part of [`Model::energy`]: what the defects do to
@@ -1163,39 +1172,50 @@ fn defect_rows(
     inner.clear();
     outer.clear();
     if let Some((shape, position)) = c.defects.outer {
-        race_angles(azimuth, angle, |theta| outer_race_angle(theta, position));
-        for j in 0..n {
-            if angle[j] <= shape.extent {
-                outer.add(j, shape.profile(angle[j]), orbital_rate[j], [1.0, 0.0, 0.0]);
+        let inside = race_angles(azimuth, angle, shape.extent, |theta| {
+            outer_race_angle(theta, position)
+        });
+        if inside > 0 {
+            for j in 0..n {
+                if angle[j] <= shape.extent {
+                    outer.add(j, shape.profile(angle[j]), orbital_rate[j], [1.0, 0.0, 0.0]);
+                }
             }
         }
     }
     if let Some((shape, position)) = c.defects.inner {
-        race_angles(azimuth, angle, |theta| {
+        let inside = race_angles(azimuth, angle, shape.extent, |theta| {
             inner_race_angle(theta, ring_angle, position)
         });
-        for j in 0..n {
-            if angle[j] <= shape.extent {
-                let rate = orbital_rate[j] - omega_i;
-                inner.add(j, shape.profile(angle[j]), rate, [1.0, -1.0, 0.0]);
+        if inside > 0 {
+            for j in 0..n {
+                if angle[j] <= shape.extent {
+                    let rate = orbital_rate[j] - omega_i;
+                    inner.add(j, shape.profile(angle[j]), rate, [1.0, -1.0, 0.0]);
+                }
             }
         }
     }
     if let Some((j, outer_shape, inner_shape)) = c.defects.roller {
         let (outer_angle, inner_angle) = roller_angles(spin[j], azimuth[j]);
         let relative_spin = spin_rate[j] - orbital_rate[j];
-        outer.add(
-            j,
-            outer_shape.profile(outer_angle),
-            relative_spin,
-            [-1.0, 0.0, 1.0],
-        );
-        inner.add(
-            j,
-            inner_shape.profile(inner_angle),
-            relative_spin,
-            [-1.0, 0.0, 1.0],
-        );
+        // Outside its zone the profile is (0, 0), and adding it would leave the rows as they are.
+        if outer_angle <= outer_shape.extent {
+            outer.add(
+                j,
+                outer_shape.profile(outer_angle),
+                relative_spin,
+                [-1.0, 0.0, 1.0],
+            );
+        }
+        if inner_angle <= inner_shape.extent {
+            inner.add(
+                j,
+                inner_shape.profile(inner_angle),
+                relative_spin,
+                [-1.0, 0.0, 1.0],
+            );
+        }
     }
 }
 
