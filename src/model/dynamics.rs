@@ -1199,7 +1199,8 @@ fn defect_rows(
     if let Some((j, outer_shape, inner_shape)) = c.defects.roller {
         let (outer_angle, inner_angle) = roller_angles(spin[j], azimuth[j]);
         let relative_spin = spin_rate[j] - orbital_rate[j];
-        // Outside its zone the profile is (0, 0), and adding it would leave the rows as they are.
+        // Outside its zone the profile is (0, 0), and adding it (times a finite spin rate)
+        // would leave the rows as they are.
         if outer_angle <= outer_shape.extent {
             outer.add(
                 j,
