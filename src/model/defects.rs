@@ -27,11 +27,18 @@ impl DefectShape {
         (reduction, slope * rate)
     }
 
+    /// Whether the angle into the zone `angle` ∈ [0, 2π) lies inside it, where the profile is
+    /// not zero (NaN is outside).
+    #[inline(always)]
+    pub fn contains(&self, angle: f64) -> bool {
+        angle <= self.extent
+    }
+
     /// Deflection reduction δ_d [m] and its slope dδ_d/dφ [m/rad] at the angle into the zone
     /// `angle` ∈ [0, 2π) (Eqs. 15 and 20).
     #[inline]
     pub fn profile(&self, angle: f64) -> (f64, f64) {
-        if angle <= self.extent {
+        if self.contains(angle) {
             let k = std::f64::consts::PI / self.extent;
             let (s, c) = elementary::sin_cos(k * angle);
             (self.depth * s, self.depth * k * c)

@@ -34,7 +34,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::contact::{ContactDamping, ContactLaws, hertz_energy};
-use super::defects::{Defects, inner_race_angle, outer_race_angle, roller_angles};
+use super::defects::{DefectShape, Defects, inner_race_angle, outer_race_angle, roller_angles};
 use super::elementary;
 use super::error::ModelError;
 use super::frequencies::Frequencies;
@@ -1134,20 +1134,20 @@ fn race_contacts(
 }
 
 /// The angle into a race defect's zone, `angle_of(θ_j)`, of every roller, in a loop that
-/// vectorizes, and how many of them lie inside the zone (angle ≤ `extent`): mostly none, and
-/// then the caller skips its scan of the rollers (N compares and branches, one by one).
+/// vectorizes, and how many of them lie inside the zone of `shape`: mostly none, and then the
+/// caller skips its scan of the rollers (N compares and branches, one by one).
 #[inline(always)]
 fn race_angles(
     azimuth: &[f64],
     angle: &mut [f64],
-    extent: f64,
+    shape: &DefectShape,
     angle_of: impl Fn(f64) -> f64,
 ) -> usize {
     let angle = &mut angle[..azimuth.len()];
     let mut inside = 0;
     for (a, &theta) in angle.iter_mut().zip(azimuth) {
         *a = angle_of(theta);
-        inside += usize::from(*a <= extent);
+        inside += usize::from(shape.contains(*a));
     }
     inside
 }
@@ -1172,24 +1172,24 @@ fn defect_rows(
     inner.clear();
     outer.clear();
     if let Some((shape, position)) = c.defects.outer {
-        let inside = race_angles(azimuth, angle, shape.extent, |theta| {
+        let inside = race_angles(azimuth, angle, &shape, |theta| {
             outer_race_angle(theta, position)
         });
         if inside > 0 {
             for j in 0..n {
-                if angle[j] <= shape.extent {
+                if shape.contains(angle[j]) {
                     outer.add(j, shape.profile(angle[j]), orbital_rate[j], [1.0, 0.0, 0.0]);
                 }
             }
         }
     }
     if let Some((shape, position)) = c.defects.inner {
-        let inside = race_angles(azimuth, angle, shape.extent, |theta| {
+        let inside = race_angles(azimuth, angle, &shape, |theta| {
             inner_race_angle(theta, ring_angle, position)
         });
         if inside > 0 {
             for j in 0..n {
-                if angle[j] <= shape.extent {
+                if shape.contains(angle[j]) {
                     let rate = orbital_rate[j] - omega_i;
                     inner.add(j, shape.profile(angle[j]), rate, [1.0, -1.0, 0.0]);
                 }
@@ -1201,7 +1201,7 @@ fn defect_rows(
         let relative_spin = spin_rate[j] - orbital_rate[j];
         // Outside its zone the profile is (0, 0), and adding it (times a finite spin rate)
         // would leave the rows as they are.
-        if outer_angle <= outer_shape.extent {
+        if outer_shape.contains(outer_angle) {
             outer.add(
                 j,
                 outer_shape.profile(outer_angle),
@@ -1209,7 +1209,7 @@ fn defect_rows(
                 [-1.0, 0.0, 1.0],
             );
         }
-        if inner_angle <= inner_shape.extent {
+        if inner_shape.contains(inner_angle) {
             inner.add(
                 j,
                 inner_shape.profile(inner_angle),
