@@ -22,7 +22,7 @@ use std::time::Instant;
 #[path = "../tests/common/shim.rs"]
 mod shim;
 
-use axle_box_bearing::fmi2::dispatch_unsafe::{Isa, advance};
+use axle_box_bearing::dispatch_unsafe::{Isa, advance};
 use axle_box_bearing::fmi2::exports_unsafe::*;
 use axle_box_bearing::fmi2::types::*;
 use axle_box_bearing::interface::{GUID, VARIABLES};
@@ -270,7 +270,7 @@ fn model(parameters: Parameters) -> Model {
 /// (wall, thread CPU) seconds to advance `model` by `duration` in communication steps of `step`
 /// on the process's instruction-set path (the FMU's choice).
 fn time_advance(model: &mut Model, duration: f64, step: f64) -> (f64, f64) {
-    time_advance_on(Isa::of_process().0, model, duration, step)
+    time_advance_on(Isa::of_process().isa, model, duration, step)
 }
 
 /// [`time_advance`] on the path `isa`.
@@ -291,8 +291,9 @@ fn time_advance_on(isa: Isa, model: &mut Model, duration: f64, step: f64) -> (f6
 fn real_time_factors() {
     const SIMULATED: f64 = 0.2;
     const REPETITIONS: usize = 5;
-    let (chosen, warning) = Isa::of_process();
-    let paths: Vec<Isa> = Isa::ALL.into_iter().filter(|isa| isa.supported()).collect();
+    let choice = Isa::of_process();
+    let (chosen, warning) = (choice.isa, choice.warning.as_deref());
+    let paths = Isa::runnable();
     println!(
         "== real-time factor at h = 1 µs per instruction-set path (wall s per simulated s; \
          {SIMULATED} s simulated per repetition in 1 ms communication steps, {REPETITIONS} \
@@ -305,6 +306,7 @@ fn real_time_factors() {
         chosen.name(),
         warning.map(|w| format!(" ({w})")).unwrap_or_default()
     );
+    println!("   chosen because: {}", choice.reason);
     let cases: [Case; 3] = [
         ("healthy Table 1", healthy),
         ("outer-race defect 3.132 mm at π/2", outer_defect),
@@ -329,6 +331,14 @@ fn real_time_factors() {
     }
     for (k, (name, _)) in cases.iter().enumerate() {
         let baseline = median(cpu_samples[0][k].clone());
+        let medians: Vec<f64> = cpu_samples.iter().map(|p| median(p[k].clone())).collect();
+        let fastest = (0..paths.len())
+            .min_by(|&a, &b| medians[a].total_cmp(&medians[b]))
+            .expect("a path");
+        let chosen_median = medians[paths
+            .iter()
+            .position(|&p| p == chosen)
+            .expect("chosen runs")];
         for (i, isa) in paths.iter().enumerate() {
             let s = &samples[i][k];
             let (lo, hi) = spread(s);
@@ -343,6 +353,18 @@ fn real_time_factors() {
                 baseline / cpu
             );
         }
+        let excess = chosen_median / medians[fastest] - 1.0;
+        println!(
+            "{name:<58} chosen {} is {:+.1} % against the fastest, {}: {}",
+            chosen.name(),
+            100.0 * excess,
+            paths[fastest].name(),
+            if excess <= 0.05 {
+                "within 5 %"
+            } else {
+                "NOT within 5 %"
+            }
+        );
     }
     println!();
 }
@@ -352,7 +374,7 @@ fn real_time_factors() {
 fn two_thread_throughput() {
     const SIMULATED: f64 = 0.1;
     const REPETITIONS: usize = 5;
-    let isa = Isa::of_process().0;
+    let isa = Isa::of_process().isa;
     let (mut one, mut two) = (Vec::new(), Vec::new());
     for _ in 0..REPETITIONS {
         let mut m = model(healthy());
@@ -675,7 +697,7 @@ fn run_sampled(mut parameters: Parameters, h: f64) -> Result<Run, ModelError> {
     let skip = (DISCARD / SAMPLE).round() as usize;
     let mut samples = Vec::with_capacity(count - skip);
     let start = thread_cpu();
-    let isa = Isa::of_process().0;
+    let isa = Isa::of_process().isa;
     for k in 0..count {
         advance(isa, &mut m, SAMPLE, &InputDerivatives::default())?;
         if k + 1 > skip {
@@ -896,7 +918,7 @@ fn profile_only(case: Option<&str>, seconds: Option<&str>) {
          evaluations, on the {} instruction-set path",
         case.unwrap_or("healthy"),
         m.rhs_evaluations(),
-        Isa::of_process().0.name()
+        Isa::of_process().isa.name()
     );
 }
 
@@ -917,7 +939,8 @@ fn direct_loop(m: &mut Model, step: f64, count: usize) -> [f64; 3] {
     let mut sink = [0.0; 3];
     for _ in 0..count {
         // The FMU's path, as fmi2DoStep takes it.
-        advance(Isa::of_process().0, m, step, &InputDerivatives::default()).expect("no divergence");
+        advance(Isa::of_process().isa, m, step, &InputDerivatives::default())
+            .expect("no divergence");
         let o = m.outputs();
         sink = [
             o.outer_ring.acceleration[1],

@@ -18,6 +18,7 @@
 use std::cell::Cell;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
+use crate::dispatch_unsafe::Isa;
 use crate::interface::{self, Causality, GUID, Value, ValueType, Variability, VariableInfo};
 use crate::model::{
     InputDerivatives, InputHistory, Inputs, MAX_INPUT_DERIVATIVE_ORDER, Model, ModelError, Outputs,
@@ -25,7 +26,6 @@ use crate::model::{
 };
 
 use super::callbacks_unsafe::HostLogger;
-use super::dispatch_unsafe::{self, Isa};
 use super::fmu_state::{self, FmuState};
 use super::logging::Logger;
 use super::panic_guard::{install_quiet_panic_hook, panic_message};
@@ -128,16 +128,17 @@ pub fn instantiate(arguments: InstantiateArguments) -> Option<Box<Instance>> {
         error_cause: None,
     };
     instance.apply_start_values();
-    let (isa, warning) = Isa::of_process();
-    if let Some(warning) = warning {
+    let choice = Isa::of_process();
+    if let Some(warning) = &choice.warning {
         instance
             .logger
             .log(Fmi2Status::Warning, &format!("fmi2Instantiate: {warning}"));
     }
     instance.log_event(&format!(
-        "fmi2Instantiate: instantiated; the model steps on the {} instruction-set path \
+        "fmi2Instantiate: instantiated; the model steps on the {} instruction-set path, {} \
          (AXLEBOXBEARING_ISA = baseline, avx2 or avx512 forces one; all give the same bits)",
-        isa.name()
+        choice.isa.name(),
+        choice.reason
     ));
     Some(Box::new(instance))
 }
@@ -589,7 +590,7 @@ impl Instance {
             let _ = model.advance_with(0.5 * step, &derivatives);
             panic!("panic-test: a panic half-way through fmi2DoStep");
         }
-        match dispatch_unsafe::advance(Isa::of_process().0, model, step, &derivatives) {
+        match model.advance_with(step, &derivatives) {
             Ok(()) => {
                 self.time = end;
                 // The inputs now hold their values at the step's end; the derivatives were for

@@ -1,12 +1,10 @@
 //! The FMI 2.0 co-simulation interface. All `unsafe` code is in the `*_unsafe.rs` files:
 //! `exports_unsafe.rs` (the 34 `extern "C"` functions: pointer checks, then one safe call),
-//! `callbacks_unsafe.rs` (the one call of the host's logger) and `dispatch_unsafe.rs` (the
-//! model's step on the instruction set chosen at run time). Everything else is safe Rust.
+//! and `callbacks_unsafe.rs` (the one call of the host's logger). Everything else is safe Rust.
+//! (The model's step per instruction set is `crate::dispatch_unsafe`.)
 
 #[allow(unsafe_code)]
 mod callbacks_unsafe;
-#[allow(unsafe_code)]
-pub mod dispatch_unsafe;
 #[allow(unsafe_code)]
 pub mod exports_unsafe;
 mod fmu_state;

@@ -541,13 +541,17 @@ impl DefectRows {
 /// doubles, one AVX-512 register, two AVX2 and four SSE2 registers. The chunk is a
 /// fixed-length loop that the compiler turns into vector instructions of whatever width the
 /// instruction set has; every lane does the same operations in the same order, so the result
-/// does not depend on the width (fmi2::dispatch_unsafe).
+/// does not depend on the width (`crate::dispatch_unsafe`).
 pub(super) const LANES: usize = 8;
 /// Room for the race contacts of all rollers (inner and outer), padded to whole chunks.
 const CONTACTS: usize = 2 * MAX_ROLLERS + LANES;
 const _: () = assert!(
     MAX_ROLLERS.is_multiple_of(LANES),
     "the per-roller arrays hold whole chunks"
+);
+const _: () = assert!(
+    CONTACTS / LANES <= u32::BITS as usize,
+    "race_contact_laws keeps one bit per chunk in a u32"
 );
 
 /// The race contacts of one evaluation (pass 4 of [`derivatives`]), per contact: the outer
@@ -658,33 +662,43 @@ impl Scratch {
 
 /// Normal load, traction force (along the contact tangent, on the roller) and dissipated power
 /// (damping and traction slip) of damped race contacts with deflections `deflection`, rates
-/// `rate` and slips `slip` (Eqs. 2, 4–6) [N, N, W], for one chunk of [`LANES`] contacts. The
-/// damping law and whether there is traction are compile-time choices (`RATIO`, `TRACTION`),
-/// taken once per evaluation outside the loop; the body has no branch, so it vectorizes.
+/// `rate` and slips `slip` (Eqs. 2, 4–6) [N, N, W], one contact per index. The damping law and
+/// whether there is traction are compile-time choices (`RATIO`, `TRACTION`), taken once per
+/// evaluation outside the loop; the body has no branch, and the loop's length is known only at
+/// run time, so the compiler's loop vectorizer turns it into vector code of the instruction
+/// set's full width. (A loop of a constant eight lanes is unrolled first and then left to the
+/// straight-line vectorizer, which packed it for AVX2 and not for AVX-512.) Every index does
+/// the same operations in the same order, so the width does not change a bit.
 #[inline(always)]
-fn race_contact_chunk<const RATIO: bool, const TRACTION: bool>(
+fn race_contact_run<const RATIO: bool, const TRACTION: bool>(
     c: &Constants,
-    [deflection, rate, slip]: [&[f64; LANES]; 3],
-    [load, traction, power]: [&mut [f64; LANES]; 3],
+    [deflection, rate, slip]: [&[f64]; 3],
+    [load, traction, power]: [&mut [f64]; 3],
 ) {
-    for l in 0..LANES {
-        let (n, damping_power) =
+    let n = deflection.len();
+    let (rate, slip) = (&rate[..n], &slip[..n]);
+    let (load, traction, power) = (&mut load[..n], &mut traction[..n], &mut power[..n]);
+    for l in 0..n {
+        let (normal, damping_power) =
             c.contact
                 .damped_normal_force_of::<RATIO>(deflection[l], rate[l], c.contact_mass);
         let ft = if TRACTION {
-            c.contact.traction_coefficient(slip[l]) * n
+            c.contact.traction_coefficient(slip[l]) * normal
         } else {
             0.0
         };
-        load[l] = n;
+        load[l] = normal;
         traction[l] = ft;
         // The traction acts along the slip: its power κ N v_s ≥ 0 is lost.
         power[l] = damping_power + ft * slip[l];
     }
 }
 
-/// The contact laws of the first `count` contacts of `input` into `output`, chunk by chunk
-/// (the lanes past `count` are computed from whatever they hold, and ignored).
+/// The contact laws of the first `count` contacts of `input` into `output`, in chunks of
+/// [`LANES`] (the lanes past `count` are computed from whatever they hold, and ignored). A chunk
+/// of contacts that all lack contact (the inner contacts outside the load zone) has no load,
+/// traction or power: the laws give exactly these zeros for δ ≤ 0, so it is zero-filled; each
+/// maximal run of consecutive chunks with contact is evaluated by one [`race_contact_run`].
 #[inline(always)]
 fn race_contact_laws<const RATIO: bool, const TRACTION: bool>(
     c: &Constants,
@@ -694,30 +708,37 @@ fn race_contact_laws<const RATIO: bool, const TRACTION: bool>(
 ) {
     let [d, r, s] = input;
     let [load, traction, power] = output;
+    // Bit k: chunk k has a contact (branch-free over its lanes).
+    let mut touching = 0u32;
     for k in 0..count.div_ceil(LANES) {
-        let at = k * LANES;
-        // A chunk of contacts that all lack contact (the inner contacts outside the load zone)
-        // has no load, traction or power: the laws give exactly these zeros for δ ≤ 0.
-        let deflection = chunk(d, at);
-        let mut touching = false;
-        for &dl in deflection {
-            touching |= dl > 0.0;
+        let mut any = false;
+        for &dl in chunk(d, k * LANES) {
+            any |= dl > 0.0;
         }
-        if !touching {
+        touching |= u32::from(any) << k;
+    }
+    let mut k = 0;
+    while k < count.div_ceil(LANES) {
+        if touching & (1 << k) == 0 {
             for row in [&mut *load, &mut *traction, &mut *power] {
-                *chunk_mut(row, at) = [0.0; LANES];
+                *chunk_mut(row, k * LANES) = [0.0; LANES];
             }
+            k += 1;
             continue;
         }
-        race_contact_chunk::<RATIO, TRACTION>(
+        // The run of touching chunks from k: as many as there are one bits from bit k on.
+        let end = k + (!(touching >> k)).trailing_zeros() as usize;
+        let run = k * LANES..end * LANES;
+        race_contact_run::<RATIO, TRACTION>(
             c,
-            [chunk(d, at), chunk(r, at), chunk(s, at)],
+            [&d[run.clone()], &r[run.clone()], &s[run.clone()]],
             [
-                chunk_mut(load, at),
-                chunk_mut(traction, at),
-                chunk_mut(power, at),
+                &mut load[run.clone()],
+                &mut traction[run.clone()],
+                &mut power[run],
             ],
         );
+        k = end;
     }
 }
 
@@ -1720,6 +1741,18 @@ impl Model {
         self.advance_with(step, &InputDerivatives::default())
     }
 
+    /// [`Model::advance_compiled`] on the instruction-set path of this process
+    /// (`crate::dispatch_unsafe`: the fastest this processor runs, or the one
+    /// `AXLEBOXBEARING_ISA` names), the same path the FMU takes. Every path gives the same bits.
+    pub fn advance_with(
+        &mut self,
+        step: f64,
+        derivatives: &InputDerivatives,
+    ) -> Result<(), ModelError> {
+        let isa = crate::dispatch_unsafe::Isa::of_process().isa;
+        crate::dispatch_unsafe::advance(isa, self, step, derivatives)
+    }
+
     /// Advances the state by `step` seconds with fixed RK4 substeps of `substepSize`; the last
     /// substep is shorter when `step` is not a whole number of substeps (within 1e-9 of a
     /// substep it is treated as whole). Each RK4 stage reads the inputs on their Taylor
@@ -1728,8 +1761,11 @@ impl Model {
     /// non-finite or physically impossible state the state and inputs at the start of the step
     /// are restored and `ModelError::Diverged` returned, with `time` the offset into the step
     /// where it was detected.
+    ///
+    /// Inlined with the whole substep into each copy `crate::dispatch_unsafe` compiles for an
+    /// instruction set; call [`Model::advance_with`], which picks the copy.
     #[inline(always)]
-    pub fn advance_with(
+    pub(crate) fn advance_compiled(
         &mut self,
         step: f64,
         derivatives: &InputDerivatives,

@@ -5,7 +5,7 @@
 //! integer operation on the bits; there are no table loads, no branches and no fused
 //! multiply-adds (Rust never contracts a·b + c). A loop over these functions therefore
 //! vectorizes for any instruction set, and every instruction set computes the same bits: the
-//! baseline, AVX2 and AVX-512 copies of the model agree exactly (`fmi2::dispatch_unsafe`), and
+//! baseline, AVX2 and AVX-512 copies of the model agree exactly (`crate::dispatch_unsafe`), and
 //! so do linux64 and win64 (no libm in them). The constants (`fastmath_constants.rs`, written
 //! by `tools/fastmath_constants.py` in exact arithmetic) are the coefficients of short
 //! polynomials. The polynomials are evaluated in Estrin's form, (a + b x) + (c + d x) x²,

@@ -34,7 +34,7 @@ pub enum StageTime {
 /// A right-hand side ẏ = f(t, y): `evaluate(time, y, dy)` writes the derivative of `y` at the
 /// stage time `time` into `dy`. Closures are right-hand sides; the model's is a struct whose
 /// `#[inline(always)]` method inlines into each instruction-set copy of the step
-/// (`fmi2::dispatch_unsafe`), where a closure's body, called from four places, was compiled
+/// (`crate::dispatch_unsafe`), where a closure's body, called from four places, was compiled
 /// once, for the baseline, and called from the copies.
 pub trait RightHandSide {
     fn evaluate(&mut self, time: StageTime, y: &[f64], dy: &mut [f64]);

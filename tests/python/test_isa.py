@@ -1,10 +1,12 @@
-"""Every instruction-set path gives the same bits (issue 14; fmi2/dispatch_unsafe.rs).
+"""Every instruction-set path gives the same bits (src/dispatch_unsafe.rs).
 
 Each path the processor runs is forced through AXLEBOXBEARING_ISA in its own process (the
 choice is made once per process): 20 ms of a healthy run, an outer-defect run and a three-defect
 run on a generated track must give bit-identical outputs after every step and bit-identical FMU
-states. The instantiation log must name the path in use, and a request the processor cannot run,
-or an unknown name, must fall back to the detected path with a warning.
+states. The instantiation log must name the path in use and why; without a request the path is
+the fastest of a timing at instantiation, and a request the processor cannot run, or an unknown
+name, falls back to that timed choice with a warning. On a processor with one path only there is
+nothing to compare, and the comparison is skipped with a reason.
 """
 
 from __future__ import annotations
@@ -51,6 +53,8 @@ def run(unzipdir, case: str, isa: str | None) -> tuple[list[str], str, str, str]
 @pytest.mark.parametrize("case", ["healthy", "outer", "defects-track"])
 def test_every_path_gives_the_same_bits(unzipdir, case):
     paths = supported_paths()
+    if len(paths) < 2:
+        pytest.skip("this processor runs the baseline path only (no AVX2): nothing to compare")
     results = {isa: run(unzipdir, case, isa) for isa in paths}
     reference_rows, reference_state, _, _ = results["baseline"]
     assert len(reference_rows) == 200 and len(reference_state) > 1000
@@ -62,15 +66,39 @@ def test_every_path_gives_the_same_bits(unzipdir, case):
         assert state == reference_state, f"{case}: the FMU state on {isa} differs from baseline"
 
 
+def timed_path(logged: str) -> str:
+    """The path a timed choice took, after checking the log line names every runnable path with
+    its time."""
+    assert "the fastest of the paths this processor runs" in logged or \
+        "the only path this processor runs" in logged, logged
+    for isa in supported_paths():
+        if len(supported_paths()) > 1:
+            assert f"{isa} " in logged.split("timed per substep at instantiation:")[1], logged
+    chosen = logged.split("steps on the ")[1].split(" instruction-set path")[0]
+    assert chosen in supported_paths(), logged
+    return chosen
+
+
+def test_without_a_request_the_timed_fastest_path_is_chosen_and_logged(unzipdir):
+    _, _, logged, warnings = run(unzipdir, "healthy", None)
+    timed_path(logged)
+    assert warnings == ""
+    # The figures in the log: the chosen one is the smallest.
+    if len(supported_paths()) > 1:
+        figures = dict(item.strip().split(" ")[:2] for item in
+                       logged.split("instantiation:")[1].split("(")[0].split(","))
+        chosen = timed_path(logged)
+        assert float(figures[chosen]) == min(float(v) for v in figures.values()), logged
+
+
 def test_an_impossible_request_falls_back_with_a_warning(unzipdir):
     paths = supported_paths()
-    detected = paths[-1]
     _, _, logged, warnings = run(unzipdir, "healthy", "sse9")
-    assert f"the {detected} instruction-set path" in logged
+    timed_path(logged)
     assert 'AXLEBOXBEARING_ISA="sse9" is none of baseline, avx2, avx512' in warnings
-    _, _, logged, _ = run(unzipdir, "healthy", None)
-    assert f"the {detected} instruction-set path" in logged
+    _, _, logged, _ = run(unzipdir, "healthy", "AVX2 " if "avx2" in paths else "Baseline")
+    assert "forced by AXLEBOXBEARING_ISA=" in logged
     if "avx512" not in paths:
         _, _, logged, warnings = run(unzipdir, "healthy", "avx512")
-        assert f"the {detected} instruction-set path" in logged
+        timed_path(logged)
         assert "cannot run" in warnings
