@@ -9,6 +9,11 @@ repository gives the FMU the C shim of ``tests/c/logger_shim.c`` (``make shim`` 
 with vsnprintf and passes the finished text to one non-variadic sink per process; the sink
 here dispatches by ``componentEnvironment`` to the handler registered for it.
 
+The shim is loaded from ``SHIM_PATH`` (``target/shim`` of the checkout this file sits in) unless
+a caller names another file (``shim_logger(..., shim=path)``): a Dask worker, which has no
+checkout, loads the copy the client sent it (examples/fmu_pool.py). Each file is loaded once
+per process and every loaded copy hands its messages to the same sink.
+
 Not ``fmpy.logging.addLoggerProxy``: its native proxy keeps ONE process-wide pointer to the
 Python logger, and fmpy's own default callbacks also go through that proxy. Registering a
 short-lived logger there left the default callbacks calling a freed ctypes function once the test
@@ -22,9 +27,6 @@ from ctypes import CDLL, CFUNCTYPE, c_char_p, c_int, c_void_p, cast
 from pathlib import Path
 
 SHIM_PATH = Path(__file__).resolve().parents[1] / "target" / "shim" / "liblogger_shim.so"
-_SINK_TYPE = CFUNCTYPE(None, c_void_p, c_char_p, c_int, c_char_p, c_char_p, c_char_p)
-_HANDLERS: dict[int, object] = {}
-_next_environment = itertools.count(0x4C0600)
 
 
 def _dispatch(environment, instance_name, status, category, message_format, message):
@@ -33,27 +35,53 @@ def _dispatch(environment, instance_name, status, category, message_format, mess
         handler(environment, instance_name, status, category, message_format, message)
 
 
-_SINK = _SINK_TYPE(_dispatch)
-_SHIM = None
+# Made once per process: Dask's upload_file re-executes this module on a worker (importlib.reload)
+# whenever a client sends it again. The loaded shims keep pointing at the first sink, and the
+# instances made before keep their environments and handlers.
+_SINK_TYPE = globals().get("_SINK_TYPE") or CFUNCTYPE(None, c_void_p, c_char_p, c_int, c_char_p,
+                                                       c_char_p, c_char_p)
+_SINK = globals().get("_SINK") or _SINK_TYPE(lambda *arguments: _dispatch(*arguments))
+_HANDLERS: dict[int, object] = globals().get("_HANDLERS", {})
+_SHIMS: dict[str, CDLL] = globals().get("_SHIMS", {})  # resolved path -> the loaded shim
+_next_environment = globals().get("_next_environment") or itertools.count(0x4C0600)
 
 
-def shim_logger(handler, environment: int | None = None) -> tuple[int, int]:
+def shim_file(path=None) -> Path:
+    """``path`` (default ``SHIM_PATH``) if it is a file; otherwise a RuntimeError naming it."""
+    if path is None:
+        path, built_by = SHIM_PATH, "build it with `make shim` (make demo and make test do)"
+    else:
+        path, built_by = Path(path), "the FMI logger shim (`make shim` builds it from " \
+            "tests/c/logger_shim.c as target/shim/liblogger_shim.so)"
+    if not path.is_file():
+        raise RuntimeError(f"{path} not found: {built_by}")
+    return path
+
+
+def load_shim(path=None) -> CDLL:
+    """The shim library at ``path`` (default ``SHIM_PATH``), loaded once per process, its
+    messages going to this module's sink."""
+    path = shim_file(path).resolve()
+    shim = _SHIMS.get(str(path))
+    if shim is None:
+        shim = CDLL(str(path))
+        shim.logger_shim_set_sink.argtypes = [_SINK_TYPE]
+        shim.logger_shim_set_sink(_SINK)
+        _SHIMS[str(path)] = shim
+    return shim
+
+
+def shim_logger(handler, environment: int | None = None, shim=None) -> tuple[int, int]:
     """(address of the shim logger, componentEnvironment) for an instance whose log calls go to
     ``handler(environment, instance_name, status, category, format, formatted_message)``; a new
     environment value unless one is given. Keep the instance's environment value unique: the
-    handler stays registered for it (``release`` drops it)."""
-    global _SHIM
-    if _SHIM is None:
-        if not SHIM_PATH.is_file():
-            raise RuntimeError(f"{SHIM_PATH} not found: build it with `make shim` "
-                               "(make demo and make test do)")
-        _SHIM = CDLL(str(SHIM_PATH))
-        _SHIM.logger_shim_set_sink.argtypes = [_SINK_TYPE]
-        _SHIM.logger_shim_set_sink(_SINK)
+    handler stays registered for it (``release`` drops it). ``shim``: the shim's file (default
+    ``SHIM_PATH``)."""
+    library = load_shim(shim)
     if environment is None:
         environment = next(_next_environment)
     _HANDLERS[environment] = handler
-    return cast(_SHIM.logger_shim, c_void_p).value, environment
+    return cast(library.logger_shim, c_void_p).value, environment
 
 
 def release(environment: int) -> None:

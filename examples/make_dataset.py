@@ -12,16 +12,26 @@ number), so reproducible and independent of the order in which runs finish: ``--
 fixed RMS [m/s²] (a sensor's noise floor, the same in every run), or ``--snr-db`` (per channel:
 noise power = mean square of the clean signal / 10^(SNR/10)).
 
+Axes and what the numbers mean (``CONVENTIONS``, stored in every run and in dataset.json): X is
+the shaft axis, Y horizontal, Z vertical up; the signals are the housing's acceleration in the
+inertial frame, without gravity (docs/model.md §1, docs/sensor.md). The characteristic
+frequencies are the kinematic (rigid-body, no-slip) values; the simulated rollers slip, so the
+lines in the signals can sit up to about 1 % away from them. For this geometry the
+varying-compliance frequency N_b·f_c equals the outer-race pass frequency f_o, so a noise-free
+healthy signal already shows a line at f_o. Each run also stores the signal-to-noise ratio it got
+(``snr_db_measured_y``/``_z``; null without noise).
+
 Writes, under ``--out DIR``:
 - ``DIR/plan.json``: the settings and the full list of runs (written first; a restart with other
   settings is refused rather than mixing two datasets);
 - ``DIR/runs/<run_id>.npz``: ``time``, one array per signal, and ``metadata`` (a JSON string:
-  the run's parameters, start values, the units of every signal, the bearing geometry, the
-  characteristic frequencies at the run's speed, the defect in words and numbers, the track
-  source by name, the sensor and the noise model, FMU GUID and version, status);
+  the run's parameters, start values, the units of every signal, the axis conventions, the
+  bearing geometry, the characteristic frequencies at the run's speed, the defect in words and
+  numbers, the track source by name, the sensor, the noise model and the measured SNR, FMU GUID
+  and version, status);
 - ``DIR/metadata.csv``: one row per finished run, rebuilt from the run files;
-- ``DIR/dataset.json``: what is common to all runs (settings, signals and units, geometry,
-  sensor, noise model) and the counts: planned, finished, failed;
+- ``DIR/dataset.json``: what is common to all runs (settings, signals and units, conventions,
+  geometry, sensor, noise model) and the counts: planned, finished, failed;
 - ``DIR/failed.json``: the runs that failed, with the FMU's message. A failed run gets no run
   file and no label, is not counted as finished, makes the exit status non-zero (3), and is tried
   again by the next start of the same command.
@@ -32,7 +42,13 @@ the number before it begins.
 Restartable: a run is done iff its file exists, loads and belongs to this plan; a run file is
 written to a temporary name and renamed, so an interrupted build leaves only whole files, and
 running the same command again makes exactly the missing runs. Runs are Dask tasks on workers
-that each reuse one loaded FMU (examples/fmu_pool.py).
+that each reuse one loaded FMU (examples/fmu_pool.py): a LocalCluster of ``--workers`` processes,
+or the cluster at ``--scheduler tcp://host:port``, whose workers may run anywhere (they are sent
+the FMU and the logger shim; they need only the Python environment). ``--workers 0`` makes the
+runs here, without Dask: the same bits.
+
+``--quick`` changes the defaults only (one 3.132 mm defect of each type at 1590 rpm on a smooth
+track, 0.05 s with 0.01 s discarded); an option given explicitly keeps its value.
 
 Choices, and why:
 - Track seed 0 means a smooth track on Table 1's support (read from the FMU); seed s >= 1 the
@@ -87,13 +103,38 @@ GEOMETRY = ("rollerCount", "rollerDiameter", "rollerLength", "innerRacewayDiamet
 CUTOFF_FRACTION = 0.4
 MAX_DEFAULT_CUTOFF = 100e3
 DEFECT_TYPES = ("healthy", "outer", "inner", "roller")
-PLAN_VERSION = 3
+# 4: the run files hold the conventions and the measured SNR (a version-3 dataset lacks them).
+PLAN_VERSION = 4
+# What the signals and the frequencies mean, stated in every run and in dataset.json.
+CONVENTIONS = {
+    "axes": "X is the shaft axis, Y horizontal, Z vertical up (gravity along -Z); the race-defect "
+            "position runs from +Y towards +Z (docs/model.md §1)",
+    "signals": "sensor.acceleration.y and .z are the acceleration of the housing (outer-ring "
+               "centre) along Y and Z in the inertial frame (the FMU's fixed axes; the support's "
+               "frame is at rest in these runs), through the accelerometer and the anti-alias "
+               "filter (docs/sensor.md)",
+    "gravity": "not in the signals: they are the kinematic acceleration, as an AC-coupled "
+               "accelerometer delivers it (no 1 g offset on Z); gravity acts on the bodies and "
+               "so shapes the motion",
+    "characteristic_frequencies": "kinematic values at the run's shaft speed: rigid-body, no-slip "
+                                  "formulas (docs/model.md §10). The simulated rollers and cage "
+                                  "slip, so the lines in the signals can sit up to about 1 % "
+                                  "away from them (measured lines: docs/validation.md)",
+    "healthy_bearing_line": "the varying-compliance frequency N_b·f_c (a roller passing the "
+                            "load zone) equals the outer-race pass frequency f_o for this "
+                            "geometry (docs/model.md §10), so a noise-free healthy signal shows "
+                            "a line at f_o: a line at f_o alone does not mean an outer-race defect",
+    "snr_db_measured": "per run and channel (snr_db_measured_y, snr_db_measured_z): 10·log10(mean "
+                       "square of the clean signal / mean square of the noise added), over the "
+                       "stored samples; null when no noise was added (or the noise is zero)",
+}
 COLUMNS = ("run_id", "defect", "width_m", "position_rad", "roller", "speed_rpm",
            "carBodyLoad_N", "track_seed", "contact_damping_model", "contact_damping_ratio",
            "track_source", "supportStiffness", "supportDamping",
            "sample_rate_hz", "sensor_bandwidth_hz", "anti_alias_cutoff_hz", "duration_s",
            "discard_s", "noise_model", "snr_db", "noise_floor", "noise_seed",
-           "noise_std_y", "noise_std_z", "samples", "wheelRailContactLost",
+           "noise_std_y", "noise_std_z", "snr_db_measured_y", "snr_db_measured_z", "samples",
+           "wheelRailContactLost",
            "contactLostAfterDiscard", "status",
            "fmu_guid", "fmu_version", "file", "start_values")
 
@@ -180,12 +221,22 @@ def _atomic_write(path: Path, write):
             temporary.unlink()
 
 
-def add_noise(signal, snr_db: float, rng):
-    """``signal`` plus white Gaussian noise of power mean(signal²) / 10^(snr_db/10), and the
-    noise's standard deviation."""
+def snr_noise(signal, snr_db: float, rng):
+    """White Gaussian noise for ``signal``, of power mean(signal²) / 10^(snr_db/10), and its
+    standard deviation."""
     power = float(np.mean(signal ** 2))
     std = math.sqrt(power / 10 ** (snr_db / 10))
-    return signal + std * rng.standard_normal(len(signal)), std
+    return std * rng.standard_normal(len(signal)), std
+
+
+def snr_db_measured(clean, noise):
+    """10·log10(mean square of ``clean`` / mean square of ``noise``); None without noise."""
+    if noise is None:
+        return None
+    signal_power, noise_power = float(np.mean(clean ** 2)), float(np.mean(noise ** 2))
+    if noise_power == 0 or signal_power == 0:
+        return None
+    return 10 * math.log10(signal_power / noise_power)
 
 
 def noise_model(settings: dict) -> dict:
@@ -222,22 +273,25 @@ def describe_defect(run: dict, info: dict) -> dict:
 def run_record(run: dict, result: dict, settings: dict) -> tuple[dict, dict]:
     """The arrays and the metadata of one finished run (noise added here, seeded per run)."""
     arrays = {"time": result["time"]}
-    noise = {}
+    noise, measured = {}, {}
     snr, floor = settings["snr_db"], settings["noise_floor"]
     rng = np.random.default_rng([settings["noise_seed"], int(run["run_id"][3:])])
     for name in SIGNALS:
+        clean = result[name]
         if floor is not None:
-            arrays[name] = result[name] + floor * rng.standard_normal(len(result[name]))
-            noise[name] = floor
+            added, noise[name] = floor * rng.standard_normal(len(clean)), floor
         elif snr is not None:
-            arrays[name], noise[name] = add_noise(result[name], snr, rng)
+            added, noise[name] = snr_noise(clean, snr, rng)
         else:
-            arrays[name], noise[name] = result[name], 0.0
+            added, noise[name] = None, 0.0
+        arrays[name] = clean if added is None else clean + added
+        measured[name] = snr_db_measured(clean, added)
     values = start_values(run, settings)
     info = {name: float(result[name][-1]) for name in FREQUENCIES + CALCULATED}
     metadata = {
         **run,
         "units": UNITS,
+        "conventions": CONVENTIONS,
         "geometry": {**settings["geometry"], "pitchDiameter": info["pitchDiameter"]},
         "geometry_unit": "m (rollerCount: a number)",
         "characteristic_frequencies_hz": {name.split(".")[1]: info[name] for name in FREQUENCIES},
@@ -257,6 +311,7 @@ def run_record(run: dict, result: dict, settings: dict) -> tuple[dict, dict]:
         "discard_s": settings["discard_s"], "noise_model": noise_model(settings)["kind"],
         "snr_db": snr, "noise_floor": floor, "noise_seed": settings["noise_seed"],
         "noise_std_y": noise[SIGNALS[0]], "noise_std_z": noise[SIGNALS[1]],
+        "snr_db_measured_y": measured[SIGNALS[0]], "snr_db_measured_z": measured[SIGNALS[1]],
         "samples": len(result["time"]),
         "wheelRailContactLost": bool(result["wheelRailContactLost"]),
         "contactLostAfterDiscard": bool(result["contactLostAfterDiscard"]),
@@ -339,7 +394,8 @@ def write_summary(out: Path, plan: dict, finished: int, failed: dict):
     _write_json(out / "failed.json", [{**run, "status": failed[run["run_id"]]}
                                       for run in plan["runs"] if run["run_id"] in failed])
     _write_json(out / "dataset.json", {
-        "signals": list(SIGNALS), "units": UNITS, "geometry": settings["geometry"],
+        "signals": list(SIGNALS), "units": UNITS, "conventions": CONVENTIONS,
+        "geometry": settings["geometry"],
         "geometry_unit": "m (rollerCount: a number)",
         "sensor": {"bandwidth_hz": settings["sensor_bandwidth_hz"],
                    "anti_alias_cutoff_hz": settings["anti_alias_cutoff_hz"]},
@@ -351,7 +407,8 @@ def write_summary(out: Path, plan: dict, finished: int, failed: dict):
 def build(out: Path, plan: dict, client=None, fmu=fmu_pool.DEFAULT_FMU, stop_after=None,
           progress=True) -> dict:
     """Makes the runs of ``plan`` not yet in ``out`` (failed ones included: they are tried
-    again); returns counts (done before, made, failed, finished, total)."""
+    again); returns counts (done before, made, failed, finished, total) and ``loaded_from``
+    ({FMU file a run loaded: number of runs})."""
     out = Path(out)
     _open_plan(out, plan)
     settings = plan["settings"]
@@ -364,10 +421,12 @@ def build(out: Path, plan: dict, client=None, fmu=fmu_pool.DEFAULT_FMU, stop_aft
                                  discard=settings["discard_s"])
              for run in todo}
     by_id = {run["run_id"]: run for run in todo}
-    made, failed = 0, {}
+    made, failed, loaded_from = 0, {}, {}
     results = fmu_pool.run_all(client, fmu, tasks, f"dataset ({before} done before)", progress)
     try:
         for run_id, result in results:
+            where = result["fmu_loaded_from"]
+            loaded_from[where] = loaded_from.get(where, 0) + 1
             if result["status"] == "ok":
                 write_run(out, *run_record(by_id[run_id], result, settings))
                 made += 1
@@ -380,7 +439,7 @@ def build(out: Path, plan: dict, client=None, fmu=fmu_pool.DEFAULT_FMU, stop_aft
         finished = write_metadata_table(out, plan)
         write_summary(out, plan, finished, failed)
     return {"before": before, "made": made, "failed": failed, "finished": finished,
-            "total": len(plan["runs"])}
+            "total": len(plan["runs"]), "loaded_from": loaded_from}
 
 
 def fmu_identity(fmu) -> dict:
@@ -398,6 +457,31 @@ def fmu_identity(fmu) -> dict:
             "track_items": {str(item.value): item.name for item in track.items}}
 
 
+# The defaults of the options that --quick changes, and its values; an option given explicitly
+# wins over both (the parser leaves these unset when not given: ``apply_defaults``).
+DEFAULTS = {"widths": [1e-3, 2e-3, 3.132e-3], "positions": [math.pi / 2, 2 * math.pi - 5.5],
+            "speeds": [1200.0, 1590.0, 2000.0], "loads": [21250.0], "track_seeds": [0, 1],
+            "duration": 0.6, "discard": 0.1}
+QUICK = {"widths": [3.132e-3], "positions": [2 * math.pi - 5.5], "speeds": [1590.0],
+         "loads": [21250.0], "track_seeds": [0], "duration": 0.05, "discard": 0.01}
+
+
+def _default(name: str) -> str:
+    def show(value):
+        return " ".join(f"{v:g}" for v in value) if isinstance(value, list) else f"{value:g}"
+
+    return f"default: {show(DEFAULTS[name])}; with --quick: {show(QUICK[name])}"
+
+
+def apply_defaults(args):
+    """Sets each option of ``DEFAULTS`` that was not given: to ``QUICK``'s value with --quick."""
+    for name, value in DEFAULTS.items():
+        if not hasattr(args, name):
+            value = QUICK[name] if args.quick else value
+            setattr(args, name, list(value) if isinstance(value, list) else value)
+    return args
+
+
 def parser() -> argparse.ArgumentParser:
     class Formatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
         pass
@@ -408,25 +492,29 @@ def parser() -> argparse.ArgumentParser:
     accept_negative_numbers(p)
     p.add_argument("--out", type=Path, required=True, help="dataset directory")
     p.add_argument("--defects", nargs="+", choices=DEFECT_TYPES, default=list(DEFECT_TYPES))
-    p.add_argument("--widths", type=float, nargs="+", default=[1e-3, 2e-3, 3.132e-3],
-                   metavar="M", help="defect widths [m] (random: their range)")
-    p.add_argument("--positions", type=float, nargs="+",
-                   default=[math.pi / 2, 2 * math.pi - 5.5], metavar="RAD",
-                   help="race-defect positions [rad] (random: uniform in [0, 2π))")
-    p.add_argument("--speeds", type=float, nargs="+", default=[1200.0, 1590.0, 2000.0],
-                   metavar="RPM", help="shaft speeds [rpm] (random: their range)")
-    p.add_argument("--loads", type=float, nargs="+", default=[21250.0], metavar="N",
-                   help="car-body loads [N] (random: their range)")
-    p.add_argument("--track-seeds", type=int, nargs="+", default=[0, 1], metavar="S",
-                   help="track seeds; 0 = smooth track (random: drawn from the list)")
+    unset = argparse.SUPPRESS  # not given: apply_defaults
+    p.add_argument("--widths", type=float, nargs="+", default=unset, metavar="M",
+                   help=f"defect widths [m] (random: their range; {_default('widths')})")
+    p.add_argument("--positions", type=float, nargs="+", default=unset, metavar="RAD",
+                   help="race-defect positions [rad] (random: uniform in [0, 2π); "
+                        f"{_default('positions')})")
+    p.add_argument("--speeds", type=float, nargs="+", default=unset, metavar="RPM",
+                   help=f"shaft speeds [rpm] (random: their range; {_default('speeds')})")
+    p.add_argument("--loads", type=float, nargs="+", default=unset, metavar="N",
+                   help=f"car-body loads [N] (random: their range; {_default('loads')})")
+    p.add_argument("--track-seeds", type=int, nargs="+", default=unset, metavar="S",
+                   help="track seeds; 0 = smooth track (random: drawn from the list; "
+                        f"{_default('track_seeds')})")
     p.add_argument("--damping-ratios", type=float, nargs="+", default=[LUBRICATED_ZETA], metavar="ZETA",
                    help="contact damping ratios zeta (lubricated-contact model), a grid dimension")
     p.add_argument("--paper-damping", action="store_true",
                    help="the paper's constant contact damping (5 N s/m) instead of --damping-ratios")
     p.add_argument("--random", type=int, metavar="N", help="N random draws instead of the grid")
     p.add_argument("--seed", type=int, default=0, help="seed of the random draws")
-    p.add_argument("--duration", type=float, default=0.6, help="simulated time per run [s]")
-    p.add_argument("--discard", type=float, default=0.1, help="start-up not stored [s]")
+    p.add_argument("--duration", type=float, default=unset,
+                   help=f"simulated time per run [s] ({_default('duration')})")
+    p.add_argument("--discard", type=float, default=unset,
+                   help=f"start-up not stored [s] ({_default('discard')})")
     p.add_argument("--sample-rate", type=float, default=20000.0, help="samples per second [Hz]")
     p.add_argument("--anti-alias-cutoff", type=float, metavar="HZ",
                    help="the sensor's anti-alias cut-off [Hz] (default: 0.4 x --sample-rate, at "
@@ -445,7 +533,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--scheduler", help="tcp://host:port of an existing Dask scheduler")
     p.add_argument("--fmu", type=Path, default=fmu_pool.DEFAULT_FMU)
     p.add_argument("--quick", action="store_true",
-                   help="smoke test: 4 runs (healthy/outer/inner/roller), 0.05 s each")
+                   help="smoke test: other defaults (see each option), 4 runs "
+                        "(healthy/outer/inner/roller) of 0.05 s; options given still apply")
     p.add_argument("--stop-after", type=int, metavar="K",
                    help="(for tests) stop after making K runs, as if interrupted")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -453,9 +542,7 @@ def parser() -> argparse.ArgumentParser:
 
 
 def plan_from_args(args) -> dict:
-    if args.quick:
-        args.widths, args.positions, args.speeds = [3.132e-3], [2 * math.pi - 5.5], [1590.0]
-        args.loads, args.track_seeds, args.duration, args.discard = [21250.0], [0], 0.05, 0.01
+    apply_defaults(args)
     zetas = [None] if args.paper_damping else args.damping_ratios
     bad = [z for z in zetas if z is not None and not 0.0 <= z <= 1.0]
     if bad:
@@ -513,6 +600,8 @@ def main(argv=None) -> int:
     else:
         with fmu_pool.open_client(args.scheduler, args.workers) as client:
             counts = build(args.out, plan, client, args.fmu, args.stop_after, progress)
+    for where, n in sorted(counts["loaded_from"].items()):
+        print(f"FMU loaded from {where} ({n} run(s))")
     print(f"{args.out}: {counts['finished']}/{counts['total']} runs finished "
           f"({counts['before']} before, {counts['made']} made now); "
           f"metadata in {args.out / 'metadata.csv'}")

@@ -3,8 +3,10 @@ and with track irregularity: the paper's Fig. 15.
 
 Writes results/speed_sweep.csv (one row per run) and results/speed_sweep.png (two panels, smooth
 and track, one line per defect). Runs are Dask tasks (examples/fmu_pool.py): a LocalCluster of
-``--workers`` single-threaded processes, or the cluster at ``--scheduler tcp://host:port``;
-``--workers 0`` runs them here, one by one, without Dask.
+``--workers`` single-threaded processes, or the cluster at ``--scheduler tcp://host:port``, whose
+workers may run anywhere (they are sent the FMU and the logger shim); ``--workers 0`` runs them
+here, one by one, without Dask. ``--quick`` changes the defaults only (the cases, the duration and
+the discarded start-up); ``--speeds``, ``--duration`` and ``--discard`` given explicitly apply.
 
 Choices, and why:
 - Defects as examples/paper_cases.py: Table 1's width 3.132 mm; the race defects at
@@ -43,6 +45,10 @@ from bearing_runs import DEFECTS, accept_negative_numbers  # noqa: E402
 SIGNAL = "outerRing.acceleration.z"
 TRACK = {**fmu_pool.TRACK, "track.seed": 1}
 DEFAULT_SPEEDS = tuple(np.linspace(600, 2400, 7))
+# The defaults (speeds, defects, duration [s], discard [s]) and --quick's; options given win.
+DEFAULTS = {"speeds": DEFAULT_SPEEDS, "defects": tuple(DEFECTS), "duration": 0.6, "discard": 0.1}
+QUICK = {"speeds": (900.0, 1800.0), "defects": ("healthy", "outer"), "duration": 0.05,
+         "discard": 0.01}
 COLUMNS = ("track", "defect", "speed_rpm", "shaftSpeed_rad_s", "rms_az", "wheelRailContactLost",
            "contactLostAfterDiscard",
            "status", "samples", "wall_s")
@@ -74,14 +80,15 @@ def sweep(cases, client=None, fmu=fmu_pool.DEFAULT_FMU, duration=0.6, discard=0.
                       "wheelRailContactLost": result["wheelRailContactLost"],
                       "contactLostAfterDiscard": result["contactLostAfterDiscard"],
                       "status": result["status"], "samples": len(signal),
-                      "wall_s": round(result["wall"], 2)}
+                      "wall_s": round(result["wall"], 2),
+                      "fmu_loaded_from": result["fmu_loaded_from"]}  # not a CSV column
     return [rows[case] for case in cases]
 
 
 def write_csv(rows, path: Path):
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=COLUMNS)
+        writer = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore")
         writer.writeheader()
         for row in rows:
             writer.writerow({**row, "rms_az": repr(row["rms_az"]),
@@ -123,10 +130,14 @@ def figure(rows, path: Path, duration: float, discard: float):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--speeds", type=float, nargs="+", default=DEFAULT_SPEEDS,
-                        metavar="RPM", help="shaft speeds [rpm] (default: 7 from 600 to 2400)")
-    parser.add_argument("--duration", type=float, default=0.6, help="simulated time [s]")
-    parser.add_argument("--discard", type=float, default=0.1, help="start-up discarded [s]")
+    # Not set when not given (None), so --quick can change the defaults without overriding them.
+    parser.add_argument("--speeds", type=float, nargs="+", metavar="RPM",
+                        help="shaft speeds [rpm] (default: 7 from 600 to 2400; with --quick: 900 "
+                             "1800)")
+    parser.add_argument("--duration", type=float,
+                        help="simulated time [s] (default: 0.6; with --quick: 0.05)")
+    parser.add_argument("--discard", type=float,
+                        help="start-up discarded [s] (default: 0.1; with --quick: 0.01)")
     parser.add_argument("--output-interval", type=float, default=1e-5,
                         help="communication step = sampling interval [s]")
     parser.add_argument("--workers", type=int, default=2,
@@ -136,22 +147,25 @@ def main(argv=None) -> int:
     parser.add_argument("--out", type=Path, default=fmu_pool.ROOT / "results",
                         help="directory for speed_sweep.csv and speed_sweep.png")
     parser.add_argument("--quick", action="store_true",
-                        help="smoke test: 2 speeds x (healthy, outer) x (smooth, track), 0.05 s")
+                        help="smoke test: by default 2 speeds x (healthy, outer) x (smooth, "
+                             "track), 0.05 s; options given still apply")
     args = accept_negative_numbers(parser).parse_args(argv)
     if not args.fmu.is_file():
         print(f"{args.fmu} not found: run `make fmu` first", file=sys.stderr)
         return 1
-    if args.quick:
-        cases = grid((900.0, 1800.0), ("healthy", "outer"))
-        args.duration, args.discard = 0.05, 0.01
-    else:
-        cases = grid(args.speeds)
+    defaults = QUICK if args.quick else DEFAULTS
+    for name in ("speeds", "duration", "discard"):
+        if getattr(args, name) is None:
+            setattr(args, name, defaults[name])
+    cases = grid(args.speeds, defaults["defects"])
     if args.workers == 0 and not args.scheduler:
         rows = sweep(cases, None, args.fmu, args.duration, args.discard, args.output_interval)
     else:
         with fmu_pool.open_client(args.scheduler, args.workers) as client:
             rows = sweep(cases, client, args.fmu, args.duration, args.discard,
                          args.output_interval)
+    for where in sorted({row["fmu_loaded_from"] for row in rows}):
+        print(f"FMU loaded from {where}")
     write_csv(rows, args.out / "speed_sweep.csv")
     figure(rows, args.out / "speed_sweep.png", args.duration, args.discard)
     for row in rows:

@@ -126,39 +126,84 @@ def test_interrupted_and_restarted_dataset_equals_the_uninterrupted_one(referenc
     assert {r["defect"] for r in rows} == {"healthy", "outer", "inner", "roller"}
 
 
-def test_every_run_carries_complete_metadata(reference):
-    """Per run and in dataset.json: units of every signal, geometry, the characteristic
-    frequencies of the run's speed, the defect in words and numbers, the track source by name,
-    the sensor and the noise model, each present and typed."""
-    noisy, _ = reference
-    dataset = json.loads((noisy / "dataset.json").read_text())
-    assert dataset["runs_planned"] == dataset["runs_finished"] == 4 and dataset["runs_failed"] == []
+def check_dataset_json(dataset, runs=4):
+    """dataset.json of a DATASET build with SNR noise: counts, units, sensor, noise, geometry,
+    conventions (also used by test_remote_cluster.py)."""
+    assert dataset["runs_planned"] == dataset["runs_finished"] == runs
+    assert dataset["runs_failed"] == []
     assert dataset["units"] == {"time": "s", "sensor.acceleration.y": "m/s2", "sensor.acceleration.z": "m/s2"}
     assert dataset["sensor"] == {"bandwidth_hz": 20000.0, "anti_alias_cutoff_hz": 40000.0}
     assert dataset["noise"]["kind"] == "snr" and dataset["noise"]["snr_db"] == 20.0
     assert isinstance(dataset["geometry"]["rollerCount"], int) and dataset["geometry"]["rollerCount"] == 17
-    for row in _rows(noisy):
-        arrays = _arrays(noisy, row)
+    check_conventions(dataset["conventions"])
+
+
+def check_conventions(conventions):
+    """The stated axes, gravity, frequency and SNR conventions, as docs/model.md and docs/sensor.md
+    say."""
+    assert conventions == make_dataset.CONVENTIONS
+    assert "Y horizontal, Z vertical up" in conventions["axes"]
+    assert "inertial frame" in conventions["signals"] and "housing" in conventions["signals"]
+    assert conventions["gravity"].startswith("not in the signals")
+    frequencies = conventions["characteristic_frequencies"]
+    assert "kinematic" in frequencies and "no-slip" in frequencies and "slip" in frequencies
+    assert "1 %" in frequencies
+    healthy = conventions["healthy_bearing_line"]
+    assert "N_b·f_c" in healthy and "equals the outer-race pass frequency f_o" in healthy
+    assert "10·log10" in conventions["snr_db_measured"]
+    assert "null" in conventions["snr_db_measured"]
+
+
+def check_run_metadata(m, arrays):
+    """One run's metadata of a DATASET build with SNR noise: each field present and typed, and
+    the values of Table 1 at 1590 rpm (also used by test_remote_cluster.py)."""
+    assert set(m["units"]) == set(arrays) - {"metadata"}
+    geometry = m["geometry"]
+    assert geometry["rollerCount"] == 17 and isinstance(geometry["rollerCount"], int)
+    for key in ("rollerDiameter", "rollerLength", "innerRacewayDiameter", "outerRacewayDiameter",
+                "pitchDiameter"):
+        assert isinstance(geometry[key], float) and 0 < geometry[key] < 1, key
+    assert abs(geometry["pitchDiameter"] - 0.19) < 1e-12
+    f = m["characteristic_frequencies_hz"]
+    assert sorted(f) == sorted(["shaft", "cage", "varyingCompliance", "outerRacePass",
+                                "innerRacePass", "rollerSpin"])
+    assert abs(f["shaft"] - 1590 / 60) < 1e-9 and abs(f["outerRacePass"] - 194.426) < 0.01
+    # What conventions["healthy_bearing_line"] states: N_b f_c = f_vc = f_o.
+    assert f["varyingCompliance"] == pytest.approx(f["outerRacePass"], rel=1e-12)
+    assert f["outerRacePass"] == pytest.approx(geometry["rollerCount"] * f["cage"], rel=1e-12)
+    d = m["defect_description"]
+    assert d["type"] == m["defect"] and isinstance(d["text"], str) and d["text"]
+    if m["defect"] in ("outer", "inner"):
+        assert d["depth_m"] == pytest.approx({"outer": 83.31e-6, "inner": 109.62e-6}[m["defect"]], abs=0.02e-6)
+        assert "mm wide" in d["text"] and "um deep" in d["text"]
+    assert m["track_source"] == "none"
+    assert m["sensor"]["anti_alias_cutoff_hz"] == 40000.0 and m["noise"]["kind"] == "snr"
+    check_conventions(m["conventions"])
+    for axis in "yz":
+        assert abs(m[f"snr_db_measured_{axis}"] - 20.0) < 0.5, (m["run_id"], axis)
+    assert m["status"] == "ok"
+
+
+def test_every_run_carries_complete_metadata(reference):
+    """Per run and in dataset.json: units of every signal, the axis, gravity and frequency
+    conventions, geometry, the characteristic frequencies of the run's speed, the defect in
+    words and numbers, the track source by name, the sensor, the noise model and the measured
+    SNR, each present and typed."""
+    noisy, clean = reference
+    check_dataset_json(json.loads((noisy / "dataset.json").read_text()))
+    check_conventions(json.loads((clean / "dataset.json").read_text())["conventions"])
+    for row, row_clean in zip(_rows(noisy), _rows(clean)):
+        arrays, arrays_clean = _arrays(noisy, row), _arrays(clean, row_clean)
         m = json.loads(str(arrays["metadata"]))
-        assert set(m["units"]) == set(arrays) - {"metadata"}
-        geometry = m["geometry"]
-        assert geometry["rollerCount"] == 17 and isinstance(geometry["rollerCount"], int)
-        for key in ("rollerDiameter", "rollerLength", "innerRacewayDiameter", "outerRacewayDiameter",
-                    "pitchDiameter"):
-            assert isinstance(geometry[key], float) and 0 < geometry[key] < 1, key
-        assert abs(geometry["pitchDiameter"] - 0.19) < 1e-12
-        f = m["characteristic_frequencies_hz"]
-        assert sorted(f) == sorted(["shaft", "cage", "varyingCompliance", "outerRacePass",
-                                    "innerRacePass", "rollerSpin"])
-        assert abs(f["shaft"] - 1590 / 60) < 1e-9 and abs(f["outerRacePass"] - 194.426) < 0.01
-        d = m["defect_description"]
-        assert d["type"] == m["defect"] and isinstance(d["text"], str) and d["text"]
-        if m["defect"] in ("outer", "inner"):
-            assert d["depth_m"] == pytest.approx({"outer": 83.31e-6, "inner": 109.62e-6}[m["defect"]], abs=0.02e-6)
-            assert "mm wide" in d["text"] and "um deep" in d["text"]
-        assert m["track_source"] == "none"
-        assert m["sensor"]["anti_alias_cutoff_hz"] == 40000.0 and m["noise"]["kind"] == "snr"
-        assert m["status"] == "ok"
+        check_run_metadata(m, arrays)
+        # The measured SNR is that of the stored signal against the noise-free build's.
+        for axis, name in (("y", "sensor.acceleration.y"), ("z", "sensor.acceleration.z")):
+            assert m[f"snr_db_measured_{axis}"] == pytest.approx(
+                _snr_db(arrays_clean[name], arrays[name]), abs=1e-9)
+            assert float(row[f"snr_db_measured_{axis}"]) == m[f"snr_db_measured_{axis}"]
+            # No noise added: no SNR (null in the run file, empty in metadata.csv).
+            assert json.loads(str(arrays_clean["metadata"]))[f"snr_db_measured_{axis}"] is None
+            assert row_clean[f"snr_db_measured_{axis}"] == ""
 
 
 def test_failed_runs_are_listed_not_labelled_and_tried_again(fmu_path, tmp_path, capsys):
@@ -195,6 +240,45 @@ def test_dry_run_count_equals_the_runs_made(fmu_path, tmp_path, capsys):
     dataset = json.loads((tmp_path / "ds" / "dataset.json").read_text())
     assert dataset["noise"] == {"kind": "floor", "description": dataset["noise"]["description"],
                                 "rms_m_s2": 0.5, "seed": 0}
+
+
+def test_quick_changes_only_the_defaults(fmu_path, tmp_path, capsys):
+    """--quick sets the defaults; an option given explicitly keeps its value (make_dataset.py and
+    speed_sweep.py), and the help text still states the defaults."""
+    bad = tmp_path / "bad"
+    assert make_dataset.main(["--out", str(bad), "--quick", "--widths", "-1e-3", "--workers", "0",
+                              "--no-progress"]) == 3
+    failed = json.loads((bad / "failed.json").read_text())
+    assert sorted(r["defect"] for r in failed) == ["inner", "outer", "roller"]
+    assert all(r["width_m"] == -1e-3 and "-0.001" in r["status"] for r in failed), failed
+    assert [r["defect"] for r in _rows(bad)] == ["healthy"]
+
+    short = tmp_path / "short"
+    assert make_dataset.main(["--out", str(short), "--quick", "--duration", "0.02", "--workers",
+                              "0", "--no-progress"]) == 0
+    settings = json.loads((short / "plan.json").read_text())["settings"]
+    assert settings["duration_s"] == 0.02 and settings["discard_s"] == 0.01  # the rest: --quick's
+    rows = _rows(short)
+    assert [r["defect"] for r in rows] == ["healthy", "outer", "inner", "roller"]
+    assert {r["width_m"] for r in rows[1:]} == {repr(3.132e-3)} and rows[0]["speed_rpm"] == "1590.0"
+    for row in rows:
+        time = _arrays(short, row)["time"]
+        assert int(row["samples"]) == len(time) == 201 and time[-1] == pytest.approx(0.02)
+    capsys.readouterr()
+
+    text = " ".join(make_dataset.parser().format_help().split())
+    assert "default: 0.001 0.002 0.003132; with --quick: 0.003132" in text
+    assert "(default: 0.6; with --quick: 0.05)" in text
+
+    out = tmp_path / "sweep"
+    assert speed_sweep.main(["--quick", "--speeds", "1200", "--duration", "0.02", "--workers", "0",
+                             "--out", str(out)]) == 0
+    with open(out / "speed_sweep.csv", newline="") as f:
+        sweep = list(csv.DictReader(f))
+    assert [(r["track"], r["defect"]) for r in sweep] == [
+        ("False", "healthy"), ("False", "outer"), ("True", "healthy"), ("True", "outer")]
+    assert {r["speed_rpm"] for r in sweep} == {"1200.0"}
+    assert {r["samples"] for r in sweep} == {"1001"}
 
 
 def test_a_sample_rate_too_low_for_the_band_is_refused(fmu_path, tmp_path):
