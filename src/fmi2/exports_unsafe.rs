@@ -24,7 +24,9 @@ use crate::interface::{Value, ValueType};
 
 use super::callbacks_unsafe::HostLogger;
 use super::fmu_state::FmuState;
-use super::instance::{Instance, InstantiateArguments, instantiate};
+use super::instance::{
+    Instance, InstantiateArguments, Outcome, instantiate, null_argument, refuse,
+};
 use super::logging::Logger;
 use super::state_machine::Function as F;
 use super::types::{
@@ -68,7 +70,7 @@ unsafe fn slot<'a>(c: Fmi2Component) -> Option<&'a Slot> {
 unsafe fn guard(
     c: Fmi2Component,
     function: F,
-    body: impl FnOnce(&mut Instance) -> Fmi2Status,
+    body: impl FnOnce(&mut Instance) -> Outcome,
 ) -> Fmi2Status {
     // SAFETY: forwarded contract.
     let Some(slot) = (unsafe { slot(c) }) else {
@@ -176,14 +178,14 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     let body = |instance: &mut Instance| {
         // SAFETY: module contract: `categories` holds `n_categories` C strings.
         let Some(pointers) = (unsafe { slice(categories, n_categories) }) else {
-            return instance.null_argument(F::SetDebugLogging, "categories");
+            return Err(null_argument(F::SetDebugLogging, "categories"));
         };
         let mut names = Vec::with_capacity(pointers.len());
         for &pointer in pointers {
             // SAFETY: module contract: each category is NULL or NUL-terminated.
             match unsafe { string(pointer) } {
                 Some(name) => names.push(name),
-                None => return instance.null_argument(F::SetDebugLogging, "a category"),
+                None => return Err(null_argument(F::SetDebugLogging, "a category")),
             }
         }
         instance.set_debug_logging(logging_on != FMI2_FALSE, &names)
@@ -335,209 +337,159 @@ pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
     unsafe { guard(c, F::Reset, Instance::reset) }
 }
 
-/// # Safety
-/// See the module's contract; `vr` and `value` hold `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetReal(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *mut Fmi2Real,
-) -> Fmi2Status {
-    let body = |instance: &mut Instance| {
-        // SAFETY: module contract: `vr` holds `nvr` value references.
-        let vr = unsafe { slice(vr, nvr) };
-        // SAFETY: module contract: `value` holds `nvr` writable elements.
-        let out = unsafe { out_slice(value, nvr) };
-        let (Some(vr), Some(out)) = (vr, out) else {
-            return instance.null_argument(F::GetReal, "vr or value");
-        };
-        instance.get(F::GetReal, ValueType::Real, vr, |k, v| {
-            if let Value::Real(x) = v {
-                out[k].write(x);
-            }
-        })
-    };
-    // SAFETY: `c` is NULL or a live instance (module contract).
-    unsafe { guard(c, F::GetReal, body) }
+/// A C value type of `fmi2Get*`/`fmi2Set*`: its FMI type and its conversion to and from
+/// [`Value`]. The instance hands a getter only values of the type it checked, so a value of
+/// another variant is a bug, not a host error.
+trait HostValue: Copy {
+    const TYPE: ValueType;
+    fn from_value(value: Value) -> Self;
+    fn to_value(self) -> Value;
 }
 
-/// # Safety
-/// See the module's contract; `vr` and `value` hold `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetInteger(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *mut Fmi2Integer,
-) -> Fmi2Status {
-    let body = |instance: &mut Instance| {
-        // SAFETY: module contract: `vr` holds `nvr` value references.
-        let vr = unsafe { slice(vr, nvr) };
-        // SAFETY: module contract: `value` holds `nvr` writable elements.
-        let out = unsafe { out_slice(value, nvr) };
-        let (Some(vr), Some(out)) = (vr, out) else {
-            return instance.null_argument(F::GetInteger, "vr or value");
-        };
-        instance.get(F::GetInteger, ValueType::Integer, vr, |k, v| {
-            if let Value::Integer(n) = v {
-                out[k].write(n);
-            }
-        })
-    };
-    // SAFETY: `c` is NULL or a live instance (module contract).
-    unsafe { guard(c, F::GetInteger, body) }
+impl HostValue for Fmi2Real {
+    const TYPE: ValueType = ValueType::Real;
+    fn from_value(value: Value) -> Self {
+        match value {
+            Value::Real(x) => x,
+            other => unreachable!("a Real getter was handed {other:?}"),
+        }
+    }
+    fn to_value(self) -> Value {
+        Value::Real(self)
+    }
 }
 
-/// # Safety
-/// See the module's contract; `vr` and `value` hold `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBoolean(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *mut Fmi2Boolean,
-) -> Fmi2Status {
-    let body = |instance: &mut Instance| {
-        // SAFETY: module contract: `vr` holds `nvr` value references.
-        let vr = unsafe { slice(vr, nvr) };
-        // SAFETY: module contract: `value` holds `nvr` writable elements.
-        let out = unsafe { out_slice(value, nvr) };
-        let (Some(vr), Some(out)) = (vr, out) else {
-            return instance.null_argument(F::GetBoolean, "vr or value");
-        };
-        instance.get(F::GetBoolean, ValueType::Boolean, vr, |k, v| {
-            if let Value::Boolean(b) = v {
-                out[k].write(if b { FMI2_TRUE } else { FMI2_FALSE });
-            }
-        })
-    };
-    // SAFETY: `c` is NULL or a live instance (module contract).
-    unsafe { guard(c, F::GetBoolean, body) }
+impl HostValue for Fmi2Integer {
+    const TYPE: ValueType = ValueType::Integer;
+    fn from_value(value: Value) -> Self {
+        match value {
+            Value::Integer(n) => n,
+            other => unreachable!("an Integer getter was handed {other:?}"),
+        }
+    }
+    fn to_value(self) -> Value {
+        Value::Integer(self)
+    }
 }
 
-/// There are no String variables: any value reference is an Error naming it.
+/// `fmi2Boolean` is an `int`: any non-zero value is true.
+#[derive(Clone, Copy)]
+#[repr(transparent)]
+struct HostBoolean(Fmi2Boolean);
+
+impl HostValue for HostBoolean {
+    const TYPE: ValueType = ValueType::Boolean;
+    fn from_value(value: Value) -> Self {
+        match value {
+            Value::Boolean(b) => HostBoolean(if b { FMI2_TRUE } else { FMI2_FALSE }),
+            other => unreachable!("a Boolean getter was handed {other:?}"),
+        }
+    }
+    fn to_value(self) -> Value {
+        Value::Boolean(self.0 != FMI2_FALSE)
+    }
+}
+
+/// There are no String variables: every value reference is refused before a value is read or
+/// written, so neither conversion is ever reached.
+impl HostValue for Fmi2String {
+    const TYPE: ValueType = ValueType::String;
+    fn from_value(value: Value) -> Self {
+        unreachable!("this FMU has no String variables, yet a String getter was handed {value:?}")
+    }
+    fn to_value(self) -> Value {
+        unreachable!("this FMU has no String variables, yet a String value was to be set")
+    }
+}
+
+/// `fmi2Get*` of `T`, written once: the host's `nvr` value references and output slots.
 ///
 /// # Safety
-/// See the module's contract; `vr` and `value` hold `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(
+/// The module's contract; `vr` and `value` hold `nvr` elements (`value` may be uninitialised).
+unsafe fn get_values<T: HostValue>(
     c: Fmi2Component,
+    function: F,
     vr: *const Fmi2ValueReference,
     nvr: usize,
-    value: *mut Fmi2String,
+    value: *mut T,
 ) -> Fmi2Status {
     let body = |instance: &mut Instance| {
         // SAFETY: module contract: `vr` holds `nvr` value references.
         let vr = unsafe { slice(vr, nvr) };
         // SAFETY: module contract: `value` holds `nvr` writable elements.
         let out = unsafe { out_slice(value, nvr) };
-        let (Some(vr), Some(_)) = (vr, out) else {
-            return instance.null_argument(F::GetString, "vr or value");
+        let (Some(vr), Some(out)) = (vr, out) else {
+            return Err(null_argument(function, "vr or value"));
         };
-        instance.get(F::GetString, ValueType::String, vr, |_, _| {})
-    };
-    // SAFETY: `c` is NULL or a live instance (module contract).
-    unsafe { guard(c, F::GetString, body) }
-}
-
-/// # Safety
-/// See the module's contract; `vr` and `value` hold `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetReal(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *const Fmi2Real,
-) -> Fmi2Status {
-    let body = |instance: &mut Instance| {
-        // SAFETY: module contract: `vr` holds `nvr` value references.
-        let vr = unsafe { slice(vr, nvr) };
-        // SAFETY: module contract: `value` holds `nvr` values.
-        let values = unsafe { slice(value, nvr) };
-        let (Some(vr), Some(values)) = (vr, values) else {
-            return instance.null_argument(F::SetReal, "vr or value");
-        };
-        instance.set(F::SetReal, ValueType::Real, vr, |k| Value::Real(values[k]))
-    };
-    // SAFETY: `c` is NULL or a live instance (module contract).
-    unsafe { guard(c, F::SetReal, body) }
-}
-
-/// # Safety
-/// See the module's contract; `vr` and `value` hold `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *const Fmi2Integer,
-) -> Fmi2Status {
-    let body = |instance: &mut Instance| {
-        // SAFETY: module contract: `vr` holds `nvr` value references.
-        let vr = unsafe { slice(vr, nvr) };
-        // SAFETY: module contract: `value` holds `nvr` values.
-        let values = unsafe { slice(value, nvr) };
-        let (Some(vr), Some(values)) = (vr, values) else {
-            return instance.null_argument(F::SetInteger, "vr or value");
-        };
-        instance.set(F::SetInteger, ValueType::Integer, vr, |k| {
-            Value::Integer(values[k])
+        instance.get(function, T::TYPE, vr, |k, v| {
+            out[k].write(T::from_value(v));
         })
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
-    unsafe { guard(c, F::SetInteger, body) }
+    unsafe { guard(c, function, body) }
 }
 
-/// # Safety
-/// See the module's contract; `vr` and `value` hold `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *const Fmi2Boolean,
-) -> Fmi2Status {
-    let body = |instance: &mut Instance| {
-        // SAFETY: module contract: `vr` holds `nvr` value references.
-        let vr = unsafe { slice(vr, nvr) };
-        // SAFETY: module contract: `value` holds `nvr` values.
-        let values = unsafe { slice(value, nvr) };
-        let (Some(vr), Some(values)) = (vr, values) else {
-            return instance.null_argument(F::SetBoolean, "vr or value");
-        };
-        instance.set(F::SetBoolean, ValueType::Boolean, vr, |k| {
-            Value::Boolean(values[k] != FMI2_FALSE)
-        })
-    };
-    // SAFETY: `c` is NULL or a live instance (module contract).
-    unsafe { guard(c, F::SetBoolean, body) }
-}
-
-/// There are no String variables: any value reference is an Error naming it. The strings are
-/// not read.
+/// `fmi2Set*` of `T`, written once (all or nothing: see `Instance::set`).
 ///
 /// # Safety
-/// See the module's contract; `vr` and `value` hold `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(
+/// The module's contract; `vr` and `value` hold `nvr` elements.
+unsafe fn set_values<T: HostValue>(
     c: Fmi2Component,
+    function: F,
     vr: *const Fmi2ValueReference,
     nvr: usize,
-    value: *const Fmi2String,
+    value: *const T,
 ) -> Fmi2Status {
     let body = |instance: &mut Instance| {
         // SAFETY: module contract: `vr` holds `nvr` value references.
         let vr = unsafe { slice(vr, nvr) };
         // SAFETY: module contract: `value` holds `nvr` values.
         let values = unsafe { slice(value, nvr) };
-        let (Some(vr), Some(_)) = (vr, values) else {
-            return instance.null_argument(F::SetString, "vr or value");
+        let (Some(vr), Some(values)) = (vr, values) else {
+            return Err(null_argument(function, "vr or value"));
         };
-        instance.set(F::SetString, ValueType::String, vr, |_| Value::String(""))
+        instance.set(function, T::TYPE, vr, |k| values[k].to_value())
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
-    unsafe { guard(c, F::SetString, body) }
+    unsafe { guard(c, function, body) }
+}
+
+/// The eight `fmi2Get*`/`fmi2Set*` exports, each one call of [`get_values`] or [`set_values`].
+macro_rules! get_set_exports {
+    ($($get:ident / $set:ident: $c_type:ty as $host:ty, $get_fn:ident / $set_fn:ident;)*) => {$(
+        /// # Safety
+        /// See the module's contract; `vr` and `value` hold `nvr` elements.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            nvr: usize,
+            value: *mut $c_type,
+        ) -> Fmi2Status {
+            // SAFETY: forwarded contract; `$host` has the layout of `$c_type`.
+            unsafe { get_values::<$host>(c, F::$get_fn, vr, nvr, value.cast()) }
+        }
+
+        /// # Safety
+        /// See the module's contract; `vr` and `value` hold `nvr` elements.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            nvr: usize,
+            value: *const $c_type,
+        ) -> Fmi2Status {
+            // SAFETY: forwarded contract; `$host` has the layout of `$c_type`.
+            unsafe { set_values::<$host>(c, F::$set_fn, vr, nvr, value.cast()) }
+        }
+    )*};
+}
+
+get_set_exports! {
+    fmi2GetReal / fmi2SetReal: Fmi2Real as Fmi2Real, GetReal / SetReal;
+    fmi2GetInteger / fmi2SetInteger: Fmi2Integer as Fmi2Integer, GetInteger / SetInteger;
+    fmi2GetBoolean / fmi2SetBoolean: Fmi2Boolean as HostBoolean, GetBoolean / SetBoolean;
+    fmi2GetString / fmi2SetString: Fmi2String as Fmi2String, GetString / SetString;
 }
 
 /// Stores a copy of the instance in `*state`: a new FMU state if `*state` is NULL, else the one
@@ -550,13 +502,11 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
     let body = |instance: &mut Instance| {
         // SAFETY: module contract: `state` is NULL or points to an `fmi2FMUstate`.
         let Some(slot) = (unsafe { state.as_mut() }) else {
-            return instance.null_argument(F::GetFmuState, "FMUstate");
+            return Err(null_argument(F::GetFmuState, "FMUstate"));
         };
-        match instance.fmu_state() {
-            // SAFETY: module contract: `*slot` is NULL or an FMU state of this FMU.
-            Ok(copy) => unsafe { store_state(slot, copy) },
-            Err(status) => status,
-        }
+        let copy = instance.fmu_state()?;
+        // SAFETY: module contract: `*slot` is NULL or an FMU state of this FMU.
+        Ok(unsafe { store_state(slot, copy) })
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, F::GetFmuState, body) }
@@ -592,7 +542,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
     let state = unsafe { state_ref(state) };
     let body = |instance: &mut Instance| match state {
         Some(state) => instance.set_fmu_state(state),
-        None => instance.fail("fmi2SetFMUstate: FMUstate is NULL"),
+        None => refuse("fmi2SetFMUstate: FMUstate is NULL"),
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, F::SetFmuState, body) }
@@ -617,7 +567,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
             drop(unsafe { Box::from_raw(slot.cast::<FmuState>()) });
             *slot = std::ptr::null_mut();
         }
-        Fmi2Status::Ok
+        Ok(Fmi2Status::Ok)
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, F::FreeFmuState, body) }
@@ -638,15 +588,11 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
         // SAFETY: module contract: `size` is NULL or points to a writable `size_t`.
         let size = unsafe { out_slot(size) };
         let (Some(state), Some(size)) = (state, size) else {
-            return instance.null_argument(function, "FMUstate or size");
+            return Err(null_argument(function, "FMUstate or size"));
         };
-        match instance.serialize_fmu_state(function, state) {
-            Ok(blob) => {
-                size.write(blob.len());
-                Fmi2Status::Ok
-            }
-            Err(status) => status,
-        }
+        let blob = instance.serialize_fmu_state(function, state)?;
+        size.write(blob.len());
+        Ok(Fmi2Status::Ok)
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, function, body) }
@@ -668,22 +614,20 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
         // SAFETY: module contract: `bytes` holds `size` writable bytes.
         let out = unsafe { out_slice(bytes.cast::<u8>(), size) };
         let (Some(state), Some(out)) = (state, out) else {
-            return instance.null_argument(function, "FMUstate or serializedState");
+            return Err(null_argument(function, "FMUstate or serializedState"));
         };
-        match instance.serialize_fmu_state(function, state) {
-            Ok(blob) if blob.len() <= out.len() => {
-                for (slot, &byte) in out.iter_mut().zip(&blob) {
-                    slot.write(byte);
-                }
-                Fmi2Status::Ok
-            }
-            Ok(blob) => instance.fail(&format!(
+        let blob = instance.serialize_fmu_state(function, state)?;
+        if blob.len() > out.len() {
+            return refuse(format!(
                 "fmi2SerializeFMUstate: size {size} is smaller than the {} bytes needed \
                  (fmi2SerializedFMUstateSize)",
                 blob.len()
-            )),
-            Err(status) => status,
+            ));
         }
+        for (slot, &byte) in out.iter_mut().zip(&blob) {
+            slot.write(byte);
+        }
+        Ok(Fmi2Status::Ok)
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, function, body) }
@@ -709,13 +653,11 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         // SAFETY: module contract: `state` is NULL or points to an `fmi2FMUstate`.
         let slot = unsafe { state.as_mut() };
         let (Some(blob), Some(slot)) = (blob, slot) else {
-            return instance.null_argument(function, "serializedState or FMUstate");
+            return Err(null_argument(function, "serializedState or FMUstate"));
         };
-        match instance.deserialize_fmu_state(blob) {
-            // SAFETY: module contract: `*slot` is NULL or an FMU state of this FMU.
-            Ok(copy) => unsafe { store_state(slot, copy) },
-            Err(status) => status,
-        }
+        let copy = instance.deserialize_fmu_state(blob)?;
+        // SAFETY: module contract: `*slot` is NULL or an FMU state of this FMU.
+        Ok(unsafe { store_state(slot, copy) })
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, function, body) }
@@ -762,7 +704,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
         // SAFETY: as above.
         let values = unsafe { slice(value, nvr) };
         let (Some(vr), Some(orders), Some(values)) = (vr, orders, values) else {
-            return instance.null_argument(function, "vr, order or value");
+            return Err(null_argument(function, "vr, order or value"));
         };
         instance.set_real_input_derivatives(vr, orders, values)
     };
@@ -825,15 +767,10 @@ pub unsafe extern "C" fn fmi2GetStatus(
     let body = |instance: &mut Instance| {
         // SAFETY: module contract: `value` is NULL or points to one writable element.
         let Some(out) = (unsafe { out_slot(value) }) else {
-            return instance.null_argument(F::GetStatus, "value");
+            return Err(null_argument(F::GetStatus, "value"));
         };
-        match instance.get_status(kind) {
-            Ok(status) => {
-                out.write(status);
-                Fmi2Status::Ok
-            }
-            Err(status) => status,
-        }
+        out.write(instance.get_status(kind)?);
+        Ok(Fmi2Status::Ok)
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, F::GetStatus, body) }
@@ -852,15 +789,10 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     let body = |instance: &mut Instance| {
         // SAFETY: module contract: `value` is NULL or points to one writable element.
         let Some(out) = (unsafe { out_slot(value) }) else {
-            return instance.null_argument(F::GetRealStatus, "value");
+            return Err(null_argument(F::GetRealStatus, "value"));
         };
-        match instance.get_real_status(kind) {
-            Ok(time) => {
-                out.write(time);
-                Fmi2Status::Ok
-            }
-            Err(status) => status,
-        }
+        out.write(instance.get_real_status(kind)?);
+        Ok(Fmi2Status::Ok)
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, F::GetRealStatus, body) }
@@ -879,15 +811,10 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     let body = |instance: &mut Instance| {
         // SAFETY: module contract: `value` is NULL or points to one writable element.
         let Some(out) = (unsafe { out_slot(value) }) else {
-            return instance.null_argument(F::GetIntegerStatus, "value");
+            return Err(null_argument(F::GetIntegerStatus, "value"));
         };
-        match instance.get_integer_status(kind) {
-            Ok(n) => {
-                out.write(n);
-                Fmi2Status::Ok
-            }
-            Err(status) => status,
-        }
+        out.write(instance.get_integer_status(kind)?);
+        Ok(Fmi2Status::Ok)
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, F::GetIntegerStatus, body) }
@@ -906,15 +833,11 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     let body = |instance: &mut Instance| {
         // SAFETY: module contract: `value` is NULL or points to one writable element.
         let Some(out) = (unsafe { out_slot(value) }) else {
-            return instance.null_argument(F::GetBooleanStatus, "value");
+            return Err(null_argument(F::GetBooleanStatus, "value"));
         };
-        match instance.get_boolean_status(kind) {
-            Ok(b) => {
-                out.write(if b { FMI2_TRUE } else { FMI2_FALSE });
-                Fmi2Status::Ok
-            }
-            Err(status) => status,
-        }
+        let terminated = instance.get_boolean_status(kind)?;
+        out.write(if terminated { FMI2_TRUE } else { FMI2_FALSE });
+        Ok(Fmi2Status::Ok)
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, F::GetBooleanStatus, body) }
@@ -930,9 +853,9 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     kind: c_int,
     _value: *mut Fmi2String,
 ) -> Fmi2Status {
-    let body = |instance: &mut Instance| match instance.get_string_status(kind) {
-        Ok(()) => Fmi2Status::Ok,
-        Err(status) => status,
+    let body = |instance: &mut Instance| {
+        instance.get_string_status(kind)?;
+        Ok(Fmi2Status::Ok)
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, F::GetStringStatus, body) }

@@ -15,11 +15,12 @@
 //!   fmi2SetFMUstate or fmi2Reset bring the instance back;
 //! - a caught panic is an Error like any other.
 
-use std::cell::Cell;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use crate::dispatch_unsafe::Isa;
-use crate::interface::{self, Causality, GUID, Value, ValueType, Variability, VariableInfo};
+use crate::interface::{
+    self, Causality, GUID, LOG_CATEGORIES, Value, ValueType, Variability, VariableInfo,
+};
 use crate::model::{
     InputDerivatives, InputHistory, Inputs, MAX_INPUT_DERIVATIVE_ORDER, Model, ModelError, Outputs,
     Parameters,
@@ -75,8 +76,6 @@ pub struct Instance {
     model: Option<Model>,
     /// `model.outputs()` at the current time and inputs; invalidated by every set and step.
     outputs: Option<Outputs>,
-    /// The message of the last fmi2Error (set by [`Instance::fail`]).
-    last_error: Cell<Option<String>>,
     /// Why the instance is in state Error: repeated by every call refused there.
     error_cause: Option<String>,
 }
@@ -124,7 +123,6 @@ pub fn instantiate(arguments: InstantiateArguments) -> Option<Box<Instance>> {
         input_history: None,
         model: None,
         outputs: None,
-        last_error: Cell::new(None),
         error_cause: None,
     };
     instance.apply_start_values();
@@ -150,39 +148,45 @@ impl Instance {
         self.logger.clone()
     }
 
-    /// The guard of every export: the state table, then `body` inside `catch_unwind`. A panic
-    /// is logged and poisons the instance (state Error).
+    /// The guard of every export: the state table, then `body` inside `catch_unwind`; the one
+    /// place where a refusal is logged and where a call enters state Error (an [`Refusal::Error`]
+    /// or a panic, which also poisons the instance).
     pub fn call(
         &mut self,
         function: Function,
-        body: impl FnOnce(&mut Instance) -> Fmi2Status,
+        body: impl FnOnce(&mut Instance) -> Outcome,
     ) -> Fmi2Status {
         install_quiet_panic_hook();
         let result = catch_unwind(AssertUnwindSafe(|| {
             if let Err(message) = state_machine::check(function, self.state) {
                 // In state Error every refusal repeats why the instance got there.
                 return match (&self.error_cause, self.state) {
-                    (Some(cause), LifecycleState::Error) => self.fail(&format!(
+                    (Some(cause), LifecycleState::Error) => refuse(format!(
                         "{message}; the instance is in state Error because of: {cause}"
                     )),
-                    _ => self.fail(&message),
+                    _ => refuse(message),
                 };
             }
             body(self)
         }));
         match result {
-            Ok(Fmi2Status::Error) => {
-                if self.state != LifecycleState::Error {
-                    self.error_cause = self.last_error.take();
-                }
-                self.state = LifecycleState::Error;
-                Fmi2Status::Error
-            }
-            Ok(status) => {
+            Ok(Ok(status)) => {
                 if self.state != LifecycleState::Error {
                     self.error_cause = None; // recovered (fmi2Reset, fmi2SetFMUstate)
                 }
                 status
+            }
+            Ok(Err(Refusal::Discard(message))) => {
+                self.logger.log(Fmi2Status::Discard, &message);
+                Fmi2Status::Discard
+            }
+            Ok(Err(Refusal::Error(message))) => {
+                self.logger.log(Fmi2Status::Error, &message);
+                if self.state != LifecycleState::Error {
+                    self.error_cause = Some(message);
+                }
+                self.state = LifecycleState::Error;
+                Fmi2Status::Error
             }
             Err(payload) => {
                 self.state = LifecycleState::Error;
@@ -213,14 +217,6 @@ impl Instance {
         }
     }
 
-    /// Logs an Error and returns `fmi2Error`; the message is kept as the cause if the call
-    /// puts the instance in state Error.
-    pub fn fail(&self, message: &str) -> Fmi2Status {
-        self.logger.log(Fmi2Status::Error, message);
-        self.last_error.set(Some(message.to_owned()));
-        Fmi2Status::Error
-    }
-
     fn log_event(&self, message: &str) {
         self.logger.log(Fmi2Status::Ok, message);
     }
@@ -240,26 +236,30 @@ impl Instance {
         }
     }
 
-    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[String]) -> Fmi2Status {
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[String]) -> Outcome {
         match self.logger.set_debug_logging(logging_on, categories) {
-            Ok(()) => Fmi2Status::Ok,
-            Err(unknown) => self.fail(&format!(
-                "fmi2SetDebugLogging: unknown log category {unknown:?} (declared: logEvents, \
-                 logStatusWarning, logStatusDiscard, logStatusError, logStatusFatal, logAll)"
+            Ok(()) => Ok(Fmi2Status::Ok),
+            Err(unknown) => refuse(format!(
+                "fmi2SetDebugLogging: unknown log category {unknown:?} (declared: {})",
+                LOG_CATEGORIES
+                    .iter()
+                    .map(|c| c.to_string_lossy())
+                    .collect::<Vec<_>>()
+                    .join(", ")
             )),
         }
     }
 
-    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Fmi2Status {
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Outcome {
         if !start_time.is_finite() {
-            return self.fail(&format!(
+            return refuse(format!(
                 "fmi2SetupExperiment: startTime = {start_time} must be finite"
             ));
         }
         if let Some(stop) = stop_time
             && !(stop.is_finite() && stop >= start_time)
         {
-            return self.fail(&format!(
+            return refuse(format!(
                 "fmi2SetupExperiment: stopTime = {stop} must be finite and >= startTime = \
                  {start_time}"
             ));
@@ -267,22 +267,22 @@ impl Instance {
         self.start_time = start_time;
         self.stop_time = stop_time;
         self.time = start_time;
-        Fmi2Status::Ok
+        Ok(Fmi2Status::Ok)
     }
 
-    pub fn enter_initialization_mode(&mut self) -> Fmi2Status {
+    pub fn enter_initialization_mode(&mut self) -> Outcome {
         self.time = self.start_time;
         self.state = LifecycleState::InitializationMode;
         self.log_event("fmi2EnterInitializationMode");
-        Fmi2Status::Ok
+        Ok(Fmi2Status::Ok)
     }
 
-    pub fn exit_initialization_mode(&mut self) -> Fmi2Status {
+    pub fn exit_initialization_mode(&mut self) -> Outcome {
         let accurate = match self.ensure_model() {
             Ok(model) => model.derived().accurate_substep,
             Err(error) => {
                 let message = describe(&error);
-                return self.fail(&format!("fmi2ExitInitializationMode: {message}"));
+                return refuse(format!("fmi2ExitInitializationMode: {message}"));
             }
         };
         self.state = LifecycleState::StepComplete;
@@ -295,26 +295,25 @@ impl Instance {
                 &format!(
                     "fmi2ExitInitializationMode: substepSize = {h:e} s exceeds {accurate:.3e} s, \
                      the largest substep whose error stays below about 1 % for this bearing \
-                     (accuracyLimitSubstep); expect larger errors (for Table 1 the RMS of the \
-                     outer-ring acceleration is off by 1.3 % at 2 us, 29 % at 5 us, 47 % at \
-                     10 us against 0.25 us; the default 1 us gives 0.06 %)"
+                     (accuracyLimitSubstep); expect larger errors: docs/performance.md tabulates \
+                     them against the substep"
                 ),
             );
-            return Fmi2Status::Warning;
+            return Ok(Fmi2Status::Warning);
         }
-        Fmi2Status::Ok
+        Ok(Fmi2Status::Ok)
     }
 
-    pub fn terminate(&mut self) -> Fmi2Status {
+    pub fn terminate(&mut self) -> Outcome {
         if self.state != LifecycleState::Error {
             self.state = LifecycleState::Terminated;
         }
         self.log_event("fmi2Terminate");
-        Fmi2Status::Ok
+        Ok(Fmi2Status::Ok)
     }
 
     /// Back to Instantiated with every start value; logging settings are kept.
-    pub fn reset(&mut self) -> Fmi2Status {
+    pub fn reset(&mut self) -> Outcome {
         self.state = LifecycleState::Instantiated;
         self.start_time = 0.0;
         self.stop_time = None;
@@ -324,7 +323,7 @@ impl Instance {
         self.outputs = None;
         self.apply_start_values();
         self.log_event("fmi2Reset: back to Instantiated with the start values");
-        Fmi2Status::Ok
+        Ok(Fmi2Status::Ok)
     }
 
     /// Builds the model from the current parameters and inputs if there is none.
@@ -427,19 +426,19 @@ impl Instance {
         value_type: ValueType,
         value_references: &[u32],
         mut store: impl FnMut(usize, Value),
-    ) -> Fmi2Status {
+    ) -> Outcome {
         for (position, &value_reference) in value_references.iter().enumerate() {
             let info = match self.lookup(function, value_reference) {
                 Ok(info) => info,
-                Err(message) => return self.fail(&message),
+                Err(message) => return refuse(message),
             };
             if let Err(message) = Self::check_type(function, info, value_type) {
-                return self.fail(&message);
+                return refuse(message);
             }
             if variables::needs_model(info)
                 && let Err(message) = self.ensure_outputs()
             {
-                return self.fail(&format!(
+                return refuse(format!(
                     "{}: {} cannot be computed: {message}",
                     function.c_name(),
                     info.name
@@ -457,11 +456,11 @@ impl Instance {
             match variables::read(info.variable, &view) {
                 Ok(value) => store(position, value),
                 Err(message) => {
-                    return self.fail(&format!("{}: {}: {message}", function.c_name(), info.name));
+                    return refuse(format!("{}: {}: {message}", function.c_name(), info.name));
                 }
             }
         }
-        Fmi2Status::Ok
+        Ok(Fmi2Status::Ok)
     }
 
     /// Makes `self.outputs` current: builds the model lazily in InitializationMode.
@@ -487,43 +486,39 @@ impl Instance {
         value_type: ValueType,
         value_references: &[u32],
         value: impl Fn(usize) -> Value,
-    ) -> Fmi2Status {
+    ) -> Outcome {
         let mut parameters = self.parameters.clone();
         let mut inputs = self.inputs;
         for (position, &value_reference) in value_references.iter().enumerate() {
             let info = match self.lookup(function, value_reference) {
                 Ok(info) => info,
-                Err(message) => return self.fail(&message),
+                Err(message) => return refuse(message),
             };
             if let Err(message) = Self::check_type(function, info, value_type) {
-                return self.fail(&message);
+                return refuse(message);
             }
             if let Err(message) = variables::check_settable(info, self.state) {
-                return self.fail(&format!("{}: {message}", function.c_name()));
+                return refuse(format!("{}: {message}", function.c_name()));
             }
             match variables::write(info, value(position), &mut parameters, &mut inputs) {
                 Ok(()) => {}
                 Err(WriteError::RefusedInput(message)) => {
-                    self.logger.log(
-                        Fmi2Status::Discard,
-                        &format!(
-                            "{}: refused, no value of this call is set ({} keeps its value): \
-                             {message}",
-                            function.c_name(),
-                            info.name
-                        ),
-                    );
-                    return Fmi2Status::Discard;
+                    return Err(Refusal::Discard(format!(
+                        "{}: refused, no value of this call is set ({} keeps its value): \
+                         {message}",
+                        function.c_name(),
+                        info.name
+                    )));
                 }
                 Err(WriteError::Refused(message)) => {
-                    return self.fail(&format!(
+                    return refuse(format!(
                         "{}: refused, {} keeps its value: {message}",
                         function.c_name(),
                         info.name
                     ));
                 }
                 Err(error) => {
-                    return self.fail(&format!(
+                    return refuse(format!(
                         "{}: {} (value reference {value_reference}) cannot be set: {error:?}",
                         function.c_name(),
                         info.name
@@ -532,7 +527,7 @@ impl Instance {
             }
         }
         if value_references.is_empty() {
-            return Fmi2Status::Ok;
+            return Ok(Fmi2Status::Ok);
         }
         let mut status = Fmi2Status::Ok;
         if self.state == LifecycleState::StepComplete {
@@ -540,7 +535,7 @@ impl Instance {
             match self.apply_inputs(function, inputs, self.input_derivatives) {
                 Ok(applied) => status = applied,
                 Err(error) => {
-                    return self.fail(&format!("{}: {}", function.c_name(), describe(&error)));
+                    return refuse(format!("{}: {}", function.c_name(), describe(&error)));
                 }
             }
         } else {
@@ -549,13 +544,13 @@ impl Instance {
         self.parameters = parameters;
         self.inputs = inputs;
         self.outputs = None;
-        status
+        Ok(status)
     }
 
     /// `fmi2DoStep` from `communication_point` over `step` [s].
-    pub fn do_step(&mut self, communication_point: f64, step: f64) -> Fmi2Status {
+    pub fn do_step(&mut self, communication_point: f64, step: f64) -> Outcome {
         if !(step.is_finite() && step > 0.0) {
-            return self.fail(&format!(
+            return refuse(format!(
                 "fmi2DoStep: communicationStepSize = {step} must be finite and > 0"
             ));
         }
@@ -563,7 +558,7 @@ impl Instance {
         // A NaN on either side must fail the check (a NaN comparison is false).
         let on_time = (communication_point - self.time).abs() <= tolerance;
         if !on_time {
-            return self.fail(&format!(
+            return refuse(format!(
                 "fmi2DoStep: currentCommunicationPoint = {communication_point} is not the \
                  current time {} of the FMU",
                 self.time
@@ -573,12 +568,12 @@ impl Instance {
         if let Some(stop) = self.stop_time
             && end > stop + TIME_TOLERANCE * stop.abs().max(1.0)
         {
-            return self.fail(&format!(
+            return refuse(format!(
                 "fmi2DoStep: a step to t = {end} passes stopTime = {stop}"
             ));
         }
         let Some(model) = self.model.as_mut() else {
-            return self.fail("fmi2DoStep: no model (internal error)");
+            return refuse("fmi2DoStep: no model (internal error)");
         };
         self.outputs = None;
         let losses_before = model.contact_loss_count();
@@ -612,24 +607,20 @@ impl Instance {
                              wheelRailContactLost reports every further loss"
                         ),
                     );
-                    return Fmi2Status::Warning;
+                    return Ok(Fmi2Status::Warning);
                 }
-                Fmi2Status::Ok
+                Ok(Fmi2Status::Ok)
             }
             Err(ModelError::Diverged { time, cause }) => {
                 self.state = LifecycleState::StepFailed;
                 self.terminated = true;
-                self.logger.log(
-                    Fmi2Status::Discard,
-                    &format!(
-                        "fmi2DoStep: step from t = {communication_point} s discarded, the \
-                         state of that time is kept: the model diverged at t = {:.9} s: {cause}",
-                        communication_point + time
-                    ),
-                );
-                Fmi2Status::Discard
+                Err(Refusal::Discard(format!(
+                    "fmi2DoStep: step from t = {communication_point} s discarded, the state of \
+                     that time is kept: the model diverged at t = {:.9} s: {cause}",
+                    communication_point + time
+                )))
             }
-            Err(error) => self.fail(&format!("fmi2DoStep: {}", describe(&error))),
+            Err(error) => refuse(format!("fmi2DoStep: {}", describe(&error))),
         }
     }
 
@@ -642,14 +633,14 @@ impl Instance {
         value_references: &[u32],
         orders: &[i32],
         values: &[f64],
-    ) -> Fmi2Status {
+    ) -> Outcome {
         let function = Function::SetRealInputDerivatives;
         let name = function.c_name();
         let mut derivatives = self.input_derivatives;
         for (k, &value_reference) in value_references.iter().enumerate() {
             let info = match self.lookup(function, value_reference) {
                 Ok(info) => info,
-                Err(message) => return self.fail(&message),
+                Err(message) => return refuse(message),
             };
             let index = match variables::input_of(info.variable) {
                 Some(input)
@@ -659,7 +650,7 @@ impl Instance {
                     input as usize
                 }
                 _ => {
-                    return self.fail(&format!(
+                    return refuse(format!(
                         "{name}: {} (value reference {value_reference}) is not a continuous \
                          Real input; only inputs have derivatives",
                         info.name
@@ -668,7 +659,7 @@ impl Instance {
             };
             let order = orders[k];
             if !(1..=MAX_INPUT_DERIVATIVE_ORDER).contains(&order) {
-                return self.fail(&format!(
+                return refuse(format!(
                     "{name}: order {order} of {} is not supported: this FMU takes derivatives \
                      of order 1 and 2 (the input follows u + u' tau + u'' tau^2/2 inside a step)",
                     info.name
@@ -676,92 +667,81 @@ impl Instance {
             }
             let value = values[k];
             if !value.is_finite() {
-                self.logger.log(
-                    Fmi2Status::Discard,
-                    &format!(
-                        "{name}: refused, no derivative of this call is set: the order-{order} \
-                         derivative of {} must be finite, not {value}",
-                        info.name
-                    ),
-                );
-                return Fmi2Status::Discard;
+                return Err(Refusal::Discard(format!(
+                    "{name}: refused, no derivative of this call is set: the order-{order} \
+                     derivative of {} must be finite, not {value}",
+                    info.name
+                )));
             }
             derivatives.set(index, order, value);
         }
         if value_references.is_empty() {
-            return Fmi2Status::Ok;
+            return Ok(Fmi2Status::Ok);
         }
         let mut status = Fmi2Status::Ok;
         if self.state == LifecycleState::StepComplete {
             match self.apply_inputs(function, self.inputs, derivatives) {
                 Ok(applied) => status = applied,
-                Err(error) => return self.fail(&format!("{name}: {}", describe(&error))),
+                Err(error) => return refuse(format!("{name}: {}", describe(&error))),
             }
         } else {
             self.model = None;
         }
         self.input_derivatives = derivatives;
         self.outputs = None;
-        status
+        Ok(status)
     }
 
-    pub fn cancel_step(&mut self) -> Fmi2Status {
-        self.fail("fmi2CancelStep: not supported, fmi2DoStep is synchronous")
+    pub fn cancel_step(&mut self) -> Outcome {
+        refuse("fmi2CancelStep: not supported, fmi2DoStep is synchronous")
     }
 
-    pub fn unsupported(&mut self, function: Function) -> Fmi2Status {
-        self.fail(&format!(
+    pub fn unsupported(&mut self, function: Function) -> Outcome {
+        refuse(format!(
             "{}: not supported by this FMU (see the capability flags in modelDescription.xml)",
             function.c_name()
         ))
     }
 
     /// `fmi2GetStatus`: there is never an asynchronous step to ask about.
-    pub fn get_status(&mut self, kind: i32) -> Result<Fmi2Status, Fmi2Status> {
+    pub fn get_status(&mut self, kind: i32) -> Outcome {
         match kind {
             FMI2_DO_STEP_STATUS => {
-                Err(self
-                    .fail("fmi2GetStatus(fmi2DoStepStatus): fmi2DoStep never returns fmi2Pending"))
+                refuse("fmi2GetStatus(fmi2DoStepStatus): fmi2DoStep never returns fmi2Pending")
             }
-            other => Err(self.wrong_status_kind("fmi2GetStatus", other)),
+            other => wrong_status_kind("fmi2GetStatus", other),
         }
     }
 
-    pub fn get_real_status(&mut self, kind: i32) -> Result<f64, Fmi2Status> {
+    pub fn get_real_status(&mut self, kind: i32) -> Outcome<f64> {
         match kind {
             FMI2_LAST_SUCCESSFUL_TIME => Ok(self.time),
-            other => Err(self.wrong_status_kind("fmi2GetRealStatus", other)),
+            other => wrong_status_kind("fmi2GetRealStatus", other),
         }
     }
 
-    pub fn get_integer_status(&mut self, kind: i32) -> Result<i32, Fmi2Status> {
-        Err(self.wrong_status_kind("fmi2GetIntegerStatus", kind))
+    pub fn get_integer_status(&mut self, kind: i32) -> Outcome<i32> {
+        wrong_status_kind("fmi2GetIntegerStatus", kind)
     }
 
-    pub fn get_boolean_status(&mut self, kind: i32) -> Result<bool, Fmi2Status> {
+    pub fn get_boolean_status(&mut self, kind: i32) -> Outcome<bool> {
         match kind {
             FMI2_TERMINATED => Ok(self.terminated),
-            other => Err(self.wrong_status_kind("fmi2GetBooleanStatus", other)),
+            other => wrong_status_kind("fmi2GetBooleanStatus", other),
         }
     }
 
-    pub fn get_string_status(&mut self, kind: i32) -> Result<(), Fmi2Status> {
+    pub fn get_string_status(&mut self, kind: i32) -> Outcome<()> {
         match kind {
-            FMI2_PENDING_STATUS => Err(self.fail(
+            FMI2_PENDING_STATUS => refuse(
                 "fmi2GetStringStatus(fmi2PendingStatus): fmi2DoStep never returns fmi2Pending",
-            )),
-            other => Err(self.wrong_status_kind("fmi2GetStringStatus", other)),
+            ),
+            other => wrong_status_kind("fmi2GetStringStatus", other),
         }
-    }
-
-    fn wrong_status_kind(&self, function: &str, kind: i32) -> Fmi2Status {
-        self.fail(&format!(
-            "{function}: status kind {kind} is not available through this function"
-        ))
     }
 
     /// `fmi2GetFMUstate`: a plain-data copy.
-    pub fn fmu_state(&self) -> Result<FmuState, Fmi2Status> {
+    pub fn fmu_state(&self) -> Outcome<FmuState> {
         Ok(FmuState {
             lifecycle: self.state,
             time: self.time,
@@ -778,21 +758,21 @@ impl Instance {
 
     /// `fmi2SetFMUstate`: everything is checked before anything is changed. Allowed in state
     /// Error too: restoring a state saved before is how the standard lets a master go on.
-    pub fn set_fmu_state(&mut self, state: &FmuState) -> Fmi2Status {
+    pub fn set_fmu_state(&mut self, state: &FmuState) -> Outcome {
         if matches!(
             state.lifecycle,
             LifecycleState::Error | LifecycleState::Fatal
         ) {
-            return self.fail("fmi2SetFMUstate: the FMU state is of a failed instance");
+            return refuse("fmi2SetFMUstate: the FMU state is of a failed instance");
         }
         if let Err(message) = state.check_times() {
-            return self.fail(&format!("fmi2SetFMUstate: {message}"));
+            return refuse(format!("fmi2SetFMUstate: {message}"));
         }
         let model = match &state.model {
             Some(snapshot) => match Model::restore(state.parameters.clone(), snapshot.clone()) {
                 Ok(model) => Some(model),
                 Err(error) => {
-                    return self.fail(&format!(
+                    return refuse(format!(
                         "fmi2SetFMUstate: the model state cannot be restored: {}",
                         describe(&error)
                     ));
@@ -812,38 +792,61 @@ impl Instance {
         self.model = model;
         self.outputs = None;
         self.log_event(&format!("fmi2SetFMUstate: restored at t = {} s", self.time));
-        Fmi2Status::Ok
+        Ok(Fmi2Status::Ok)
     }
 
-    pub fn serialize_fmu_state(
-        &self,
-        function: Function,
-        state: &FmuState,
-    ) -> Result<Vec<u8>, Fmi2Status> {
+    pub fn serialize_fmu_state(&self, function: Function, state: &FmuState) -> Outcome<Vec<u8>> {
         fmu_state::serialize(state)
-            .map_err(|message| self.fail(&format!("{}: {message}", function.c_name())))
+            .map_err(|message| Refusal::Error(format!("{}: {message}", function.c_name())))
     }
 
-    pub fn deserialize_fmu_state(&self, blob: &[u8]) -> Result<FmuState, Fmi2Status> {
+    pub fn deserialize_fmu_state(&self, blob: &[u8]) -> Outcome<FmuState> {
         let state = fmu_state::deserialize(blob)
-            .map_err(|message| self.fail(&format!("fmi2DeSerializeFMUstate: {message}")))?;
+            .map_err(|message| Refusal::Error(format!("fmi2DeSerializeFMUstate: {message}")))?;
         // Check now that the model part restores, so a bad blob fails here, not at Set.
         if let Some(snapshot) = &state.model
             && let Err(error) = Model::restore(state.parameters.clone(), snapshot.clone())
         {
-            return Err(self.fail(&format!(
+            return refuse(format!(
                 "fmi2DeSerializeFMUstate: the model state does not restore: {}",
                 describe(&error)
-            )));
+            ));
         }
         Ok(state)
     }
+}
 
-    /// The message an export logs when a pointer argument is NULL with a count > 0.
-    pub fn null_argument(&self, function: Function, argument: &str) -> Fmi2Status {
-        self.fail(&format!(
-            "{}: {argument} is NULL but its length is not 0",
-            function.c_name()
-        ))
-    }
+/// Why a call is refused, with the message the host's logger gets. Returned by every
+/// [`Instance`] method an export calls; [`Instance::call`] logs it and, for `Error`, puts the
+/// instance in state Error with the message as the cause that later refusals repeat.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Refusal {
+    /// fmi2Discard: nothing was changed and the instance stays usable (a refused input value, a
+    /// diverged step whose start state is kept).
+    Discard(String),
+    /// fmi2Error: the call is illegal or its arguments wrong.
+    Error(String),
+}
+
+/// What an [`Instance`] method returns: a value (the status fmi2OK or fmi2Warning for most), or
+/// a refusal.
+pub type Outcome<T = Fmi2Status> = Result<T, Refusal>;
+
+/// An fmi2Error refusal with `message`.
+pub fn refuse<T>(message: impl Into<String>) -> Outcome<T> {
+    Err(Refusal::Error(message.into()))
+}
+
+/// The refusal of an export whose pointer argument is NULL with a count > 0.
+pub fn null_argument(function: Function, argument: &str) -> Refusal {
+    Refusal::Error(format!(
+        "{}: {argument} is NULL but its length is not 0",
+        function.c_name()
+    ))
+}
+
+fn wrong_status_kind<T>(function: &str, kind: i32) -> Outcome<T> {
+    refuse(format!(
+        "{function}: status kind {kind} is not available through this function"
+    ))
 }
