@@ -3,10 +3,9 @@
 //! diff of a small golden table.
 //!
 //! The evaluation count is not an FMI variable; it is read from the serialized FMU state
-//! (`fmi2GetFMUstate` + `fmi2SerializeFMUstate`): the blob layout of `src/fmi2/fmu_state.rs`
-//! (magic, version, GUID, payload length, postcard payload, FNV-1a), the payload decoded with a
-//! mirror of `FmuState` whose `model` field is the public `ModelSnapshot`, and
-//! `Model::restore(parameters, snapshot).rhs_evaluations()`. If `FmuState` changes, update `Mirror`.
+//! (`fmi2GetFMUstate` + `fmi2SerializeFMUstate`), decoded by the crate's own
+//! `fmi2::fmu_state::deserialize` (so no copy of the blob's layout lives here), and
+//! `Model::restore(parameters, snapshot).rhs_evaluations()`.
 //!
 //! To re-make the golden table after an intended cost change: run
 //! `COST_SNAPSHOT_PRINT=1 cargo test --release --test cost_snapshot -- --nocapture`, check the
@@ -14,10 +13,8 @@
 
 mod common;
 
-use axle_box_bearing::model::{
-    InputDerivatives, InputHistory, Inputs, Model, ModelSnapshot, Parameters,
-};
-use serde::Deserialize;
+use axle_box_bearing::fmi2::fmu_state;
+use axle_box_bearing::model::{Inputs, Model, Parameters};
 
 use common::{Fmu, OK};
 
@@ -36,36 +33,14 @@ const GOLDEN: &[(f64, u64)] = &[
     (1e-3, 4000),
 ];
 
-/// Mirror of `FmuState` (src/fmi2/fmu_state.rs) for postcard: the lifecycle enum is a varint
-/// variant index, read here as a u32.
-#[derive(Deserialize)]
-#[allow(dead_code)]
-struct Mirror {
-    lifecycle: u32,
-    time: f64,
-    start_time: f64,
-    stop_time: Option<f64>,
-    terminated: bool,
-    parameters: Parameters,
-    inputs: Inputs,
-    input_derivatives: InputDerivatives,
-    input_history: Option<InputHistory>,
-    model: Option<ModelSnapshot>,
-}
-
 /// RHS evaluations since initialization, through the serialized FMU state.
 fn rhs_evaluations(fmu: &Fmu) -> u64 {
     let state = fmu.get_state();
     let blob = fmu.serialize(state);
     fmu.free_state(state);
-    assert_eq!(&blob[..8], b"ABBFMUS\0");
-    let guid_len = u32::from_le_bytes(blob[12..16].try_into().unwrap()) as usize;
-    let at = 16 + guid_len;
-    let payload_len = u64::from_le_bytes(blob[at..at + 8].try_into().unwrap()) as usize;
-    let payload = &blob[at + 8..at + 8 + payload_len];
-    let mirror: Mirror = postcard::from_bytes(payload).expect("FmuState mirror matches");
-    let snapshot = mirror.model.expect("model built at initialization");
-    Model::restore(mirror.parameters, snapshot)
+    let state = fmu_state::deserialize(&blob).expect("the FMU's own blob decodes");
+    let snapshot = state.model.expect("model built at initialization");
+    Model::restore(state.parameters, snapshot)
         .expect("snapshot restores")
         .rhs_evaluations()
 }

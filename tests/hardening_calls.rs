@@ -336,15 +336,36 @@ impl Call {
     }
 }
 
+/// The matrix below covers every function of the interface: the C names of `CALLS` and the
+/// four functions that take no instance or are allowed everywhere are exactly the 34 function
+/// types that include/fmi2_interface.h declares (read here, independently of build.rs), each
+/// once. (A typo in `Call::c_name` would also make the matrix look for the wrong log line.)
 #[test]
-fn call_names_match_the_exports() {
-    // A typo in Call::c_name would make the matrix below look for the wrong log line.
-    assert_eq!(Call::GetFmuState.c_name(), "fmi2GetFMUstate");
-    assert_eq!(
-        Call::DeSerializeFmuState.c_name(),
-        "fmi2DeSerializeFMUstate"
+fn the_call_matrix_covers_every_function_of_the_header() {
+    let header = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/include/fmi2_interface.h"
+    ))
+    .expect("the header");
+    let mut declared: Vec<String> = header
+        .split("typedef ")
+        .filter_map(|declaration| declaration.split_once("TYPE(").map(|(head, _)| head))
+        .map(|head| head.rsplit(' ').next().expect("a name").to_string())
+        .collect();
+    declared.sort();
+    assert_eq!(declared.len(), 34, "{declared:?}");
+    let mut covered: Vec<String> = CALLS.iter().map(|c| c.c_name()).collect();
+    covered.extend(
+        [
+            "fmi2GetTypesPlatform",
+            "fmi2GetVersion",
+            "fmi2Instantiate",
+            "fmi2FreeInstance",
+        ]
+        .map(String::from),
     );
-    assert_eq!(Call::DoStep.c_name(), "fmi2DoStep");
+    covered.sort();
+    assert_eq!(covered, declared);
     unsafe {
         assert_eq!(
             CStr::from_ptr(fmi2GetTypesPlatform()).to_str(),
@@ -362,7 +383,6 @@ fn every_function_in_every_state_follows_the_table() {
     let donor = Fmu::initialized();
     let good = donor.get_state();
     let blob = donor.serialize(good);
-    let mut cases = 0;
     for state in STATES {
         for call in CALLS {
             let fmu = instance_in(state);
@@ -387,10 +407,8 @@ fn every_function_in_every_state_follows_the_table() {
                 assert_eq!(lines.len(), 1, "one log line: {what}");
                 fmu.assert_in_error_state();
             }
-            cases += 1;
         }
     }
-    assert_eq!(cases, 180);
     donor.free_state(good);
 }
 

@@ -58,6 +58,11 @@ cd "$work"
 linux() { ./platform_driver ./AxleBoxBearing.so "$xml" "$@"; }
 windows() { "$wine" platform_driver.exe AxleBoxBearing.dll "$xml" "$@"; }
 
+# Wine makes its prefix on first use and prints, harmlessly, that it cannot start
+# syswow64\rundll32.exe (a 64-bit-only Wine has no 32-bit part). Made here, quietly, so that the
+# test's own output has only the test in it; a prefix that cannot be made fails the first run.
+"$wine" wineboot --init > "$work/wineboot.log" 2>&1 || true
+
 echo "== refusals"
 linux refusals
 windows refusals

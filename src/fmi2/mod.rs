@@ -7,11 +7,11 @@
 mod callbacks_unsafe;
 #[allow(unsafe_code)]
 pub mod exports_unsafe;
-mod fmu_state;
+pub mod fmu_state;
 mod instance;
 mod logging;
 mod panic_guard;
-mod state_machine;
+pub mod state_machine;
 pub mod types;
 mod variables;
 

@@ -552,6 +552,39 @@ mod tests {
         }
     }
 
+    /// The model's own defaults (`Parameters::default()`, `Inputs::default()`, what a Rust user
+    /// of `Model` gets) are the XML's start values, every one of them, bit for bit; and every
+    /// parameter and input the FMU reads has a start value.
+    #[test]
+    fn every_start_value_of_the_xml_is_the_model_default() {
+        let (parameters, inputs) = (Parameters::default(), Inputs::default());
+        let view = View {
+            parameters: &parameters,
+            inputs: &inputs,
+            computed: None,
+        };
+        let mut checked = 0;
+        for info in crate::interface::VARIABLES {
+            let settable = matches!(info.causality, Causality::Parameter | Causality::Input);
+            assert_eq!(info.start.is_some(), settable, "{}: start value", info.name);
+            let Some(start) = info.start else { continue };
+            let default =
+                read(info.variable, &view).unwrap_or_else(|e| panic!("{}: {e}", info.name));
+            let same = match (default, start) {
+                (Value::Real(a), Value::Real(b)) => a.to_bits() == b.to_bits(),
+                (a, b) => a == b,
+            };
+            assert!(
+                same,
+                "{}: the model's default {default:?}, the XML's start {start:?}",
+                info.name
+            );
+            checked += 1;
+        }
+        // 36 parameters and 9 inputs.
+        assert_eq!(checked, 45);
+    }
+
     /// Model errors are logged with the FMI names of what they are about.
     #[test]
     fn model_errors_are_described_with_fmi_names() {

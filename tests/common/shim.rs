@@ -1,8 +1,8 @@
-//! The C-variadic logger of every test driver: tests/c/logger_shim.c, built by `make shim` into
-//! target/shim/liblogger_shim.so and loaded here once per process. It formats the message and
-//! passes it to one non-variadic sink per process (the last one given to [`logger_with`]).
-//! Rust cannot define a C-variadic function on stable, and calling a non-variadic function
-//! through the variadic `fmi2CallbackLogger` type is undefined behaviour.
+//! The C-variadic logger of every test driver: tests/c/logger_shim.c, compiled by build.rs
+//! (its path comes in `AXLEBOXBEARING_LOGGER_SHIM`) and loaded here once per process. It
+//! formats the message and passes it to one non-variadic sink per process (the last one given
+//! to [`logger_with`]). Rust cannot define a C-variadic function on stable, and calling a
+//! non-variadic function through the variadic `fmi2CallbackLogger` type is undefined behaviour.
 
 use std::ffi::{c_char, c_void};
 use std::sync::OnceLock;
@@ -25,15 +25,18 @@ type SetSink = unsafe extern "C" fn(Sink);
 fn library() -> (Fmi2CallbackLogger, SetSink) {
     static LIBRARY: OnceLock<(usize, usize)> = OnceLock::new();
     let &(logger, set_sink) = LIBRARY.get_or_init(|| {
-        let path = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/target/shim/liblogger_shim.so\0"
+        let path = format!(
+            "{}\0",
+            option_env!("AXLEBOXBEARING_LOGGER_SHIM").unwrap_or_else(|| panic!(
+                "build.rs could not compile tests/c/logger_shim.c (see its cargo warning): \
+                 install a C compiler (gcc) and build again"
+            ))
         );
         // SAFETY: a NUL-terminated path; dlopen has no other precondition.
         let handle = unsafe { libc::dlopen(path.as_ptr().cast(), libc::RTLD_NOW) };
         assert!(
             !handle.is_null(),
-            "{} not found: build it with `make shim` (make test does)",
+            "{} could not be loaded (built by build.rs from tests/c/logger_shim.c)",
             path.trim_end_matches('\0')
         );
         // SAFETY: a live handle and NUL-terminated symbol names.

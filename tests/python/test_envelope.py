@@ -30,12 +30,14 @@ def test_modulation_frequency_is_found_with_sub_bin_accuracy():
 @pytest.mark.parametrize(
     "signal", [np.full(2000, 3.0), np.zeros(2000), np.ones(3), np.array([]), [1e-300] * 50]
 )
-def test_degenerate_signals_do_not_raise(signal):
+def test_degenerate_signals_have_an_empty_spectrum_and_no_line(signal):
+    """A constant, empty, too short or subnormal signal has nothing in the band: the spectrum is
+    all zeros (not NaN), and no line is found (frequency NaN, amplitude 0)."""
     freqs, spectrum = squared_envelope_spectrum(signal, FS, BAND)
-    assert freqs.shape == spectrum.shape
-    assert np.all(np.isfinite(spectrum))
+    assert freqs.shape == spectrum.shape and len(freqs) >= 1
+    assert np.all(spectrum == 0.0), spectrum
     f, amplitude = peak_near(freqs, spectrum, 100.0, 0.05)
-    assert math.isnan(f) or amplitude == 0.0 or np.isfinite(amplitude)
+    assert math.isnan(f) and amplitude == 0.0, (f, amplitude)
 
 
 def test_short_signal_is_filtered_without_error():

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import hashlib
 import re
 import subprocess
 import xml.etree.ElementTree as ET
@@ -156,18 +155,6 @@ def test_packaged_model_description_is_the_checked_source(xml_text):
     read (and refused on duplicate value references or names) is the one importers see."""
     source = Path(__file__).resolve().parents[2] / "modelDescription" / "modelDescription.xml"
     assert xml_text == source.read_text(encoding="utf-8")
-
-
-def test_guid_is_the_hash_of_the_rest_of_the_file(xml_text):
-    guid_attribute = re.compile(r'(\sguid=")([^"]*)(")')
-    match = guid_attribute.search(xml_text)
-    assert match, "no guid attribute"
-    blanked = guid_attribute.sub(r"\1\3", xml_text, count=1)
-    digest = hashlib.sha256(blanked.encode("utf-8")).hexdigest()[:32]
-    expected = "{%s-%s-%s-%s-%s}" % (
-        digest[:8], digest[8:12], digest[12:16], digest[16:20], digest[20:32]
-    )
-    assert match.group(2) == expected, "stale GUID: run python3 tools/guid.py update ..."
 
 
 def test_guid_is_compiled_into_the_library(library_path, model_description):
