@@ -1451,12 +1451,13 @@ fn free_in_every_state_and_states_outlive_their_instance() {
     unsafe { fmi2FreeInstance(std::ptr::null_mut()) };
 }
 
-/// fmi2SetRealInputDerivatives: orders 1 and 2 of continuous inputs for the next step only; the
-/// input then holds its value at the step's end. Refusals: an order outside 1..=2 or a variable
+/// fmi2SetRealInputDerivatives: orders 1 and 2 of continuous inputs; each stays until the
+/// master sets it again (a step starts from the input's value at the previous step's end), and
+/// one never set is 0. Refusals: an order outside 1..=2 or a variable
 /// that is not a continuous input is an Error naming it, a non-finite value a Discard that sets
 /// nothing; an empty call is OK.
 #[test]
-fn input_derivatives_extrapolate_one_step_and_are_refused_clearly() {
+fn input_derivatives_stay_until_set_again_and_are_refused_clearly() {
     let set = |fmu: &Fmu, names: &[&str], orders: &[i32], values: &[f64]| {
         let refs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
         unsafe {
@@ -1494,17 +1495,34 @@ fn input_derivatives_extrapolate_one_step_and_are_refused_clearly() {
     let end = ti + rate * h + 0.5 * curvature * h * h;
     assert_eq!(fmu.real("trackIrregularityAtWheel"), end);
     assert_eq!(fmu.real("trackIrregularity"), end);
-    // Not renewed: held over the next step.
+    // Not renewed: both derivatives stay, from the value at the step's end.
     assert_eq!(fmu.step(h, h), OK);
-    assert_eq!(fmu.real("trackIrregularity"), end);
-    // The rate input takes over when the master sends no derivative, with the second derivative
-    // estimated from its change over the previous step ((−0.02 − 0)/h): −0.02 h − 0.01 h.
-    assert_eq!(fmu.set_real("trackIrregularityRate", -0.02), OK);
+    let second = end + rate * h + 0.5 * curvature * h * h;
+    assert!((fmu.real("trackIrregularity") - second).abs() < 1e-18);
+    // Only the first derivative renewed: the second stays.
+    assert_eq!(set(&fmu, &["trackIrregularity"], &[1], &[-rate]), OK);
     assert_eq!(fmu.step(2.0 * h, h), OK);
+    let third = second - rate * h + 0.5 * curvature * h * h;
+    assert!((fmu.real("trackIrregularity") - third).abs() < 1e-18);
+    // A derivative the master never set is 0: the frame does not move.
+    assert_eq!(fmu.real("frameDisplacement.z"), 0.0);
+
+    // Another instance, whose master sends no derivative: the rate input is the first
+    // derivative, with the second estimated from its change over the previous step
+    // ((−0.02 − 0)/h): −0.02 h − 0.01 h.
+    let fmu = Fmu::new();
+    fmu.setup(Some(1.0));
+    fmu.enter();
+    assert_eq!(fmu.set_integer("track.source", 4), OK);
+    fmu.exit();
+    assert_eq!(fmu.set_real("trackIrregularity", end), OK);
+    assert_eq!(fmu.step(0.0, h), OK);
+    assert_eq!(fmu.set_real("trackIrregularityRate", -0.02), OK);
+    assert_eq!(fmu.step(h, h), OK);
     let expected = end + h * (-0.02 + 0.5 * h * (-0.02 / h));
     assert!((fmu.real("trackIrregularity") - expected).abs() < 1e-18);
     // Held rate: no further second derivative, the rail goes on at −0.02 m/s.
-    assert_eq!(fmu.step(3.0 * h, h), OK);
+    assert_eq!(fmu.step(2.0 * h, h), OK);
     assert!((fmu.real("trackIrregularity") - (expected - 0.02 * h)).abs() < 1e-18);
 
     let before = fmu.reals();

@@ -65,8 +65,9 @@ pub struct Instance {
     terminated: bool,
     parameters: Parameters,
     inputs: Inputs,
-    /// Derivatives of the inputs for the next step (`fmi2SetRealInputDerivatives`); cleared
-    /// when a step completes.
+    /// Derivatives of the inputs (`fmi2SetRealInputDerivatives`), each with respect to the
+    /// start of the step it is used in; it stays until the master sets it again (a derivative
+    /// never set is 0); cleared by fmi2Reset.
     input_derivatives: InputDerivatives,
     /// The inputs at the start of the last completed step and its length, for the second
     /// derivatives estimated from the rate inputs (`InputDerivatives::completed`).
@@ -588,14 +589,15 @@ impl Instance {
         match model.advance_with(step, &derivatives) {
             Ok(()) => {
                 self.time = end;
-                // The inputs now hold their values at the step's end; the derivatives were for
-                // this step only.
+                // The inputs now hold their values at the step's end. The derivatives stay
+                // until the master sets them again, as values do (FMI 2.0's intent, stated in
+                // the standard's design discussion, modelica/fmi-standard issue 622: "this also
+                // applies to the function setRealInputDerivatives").
                 self.input_history = Some(InputHistory {
                     step,
                     inputs: self.inputs.to_array(),
                 });
                 self.inputs = *model.inputs();
-                self.input_derivatives = InputDerivatives::default();
                 if losses_before == 0 && model.contact_loss_count() > 0 {
                     // Once per run (docs/model.md §5: reported, never hidden); the output
                     // wheelRailContactLost says it at every step where it happens.
@@ -624,8 +626,8 @@ impl Instance {
         }
     }
 
-    /// `fmi2SetRealInputDerivatives`: derivatives of order 1 or 2 of continuous Real inputs
-    /// for the next step (`input_trajectory.rs` in the model says how they are used). All or
+    /// `fmi2SetRealInputDerivatives`: derivatives of order 1 or 2 of continuous Real inputs,
+    /// used from the next step on until set again (`input_trajectory.rs` in the model says how they are used). All or
     /// nothing, like `fmi2Set*`: a non-finite value is refused with fmi2Discard, anything else
     /// wrong (not a continuous input, an order outside 1..=2) with fmi2Error.
     pub fn set_real_input_derivatives(
