@@ -35,10 +35,11 @@ FMU reuse and the progress bar exist once.
 - The FMI logger is the C-variadic shim of ``fmi_logger.py``, so the FMU's variadic log calls
   are received as C defines them; ``make demo`` builds it.
 
-The FMU returns fmi2Warning once, at the first wheel–rail contact loss; fmpy raises only for
-statuses above Warning, so a run goes on, and ``run`` reports ``wheelRailContactLost`` (true if it
-was true after any step) and ``contactLostAfterDiscard`` (the same over the kept samples only: on a
-generated track the start-up transient can lose the contact although the analysed part keeps it).
+The FMU logs a notice once, at the first wheel–rail contact loss, and returns fmi2OK (the
+physics working: docs/fmi.md, "Status policy"); ``run`` reports ``wheelRailContactLost`` (true
+if it was true after any step) and ``contactLostAfterDiscard`` (the same over the kept samples
+only: on a generated track the start-up transient can lose the contact although the analysed
+part keeps it).
 A run that the FMU refuses (fmi2Discard/fmi2Error) comes back with ``status`` "error: ..." (the
 exception and the FMU's last log message, if any) and the samples up to that point; the next run's
 ``fmi2Reset`` recovers the instance.

@@ -1566,8 +1566,8 @@ fn input_derivatives_stay_until_set_again_and_are_refused_clearly() {
     assert_eq!(fmu.real("frameDisplacement.z"), 0.0);
 }
 
-/// With loggingOn false no events are logged, but every Warning, Discard and Error message
-/// reaches the logger, naming what was wrong; and in state Error every refusal repeats the cause
+/// With loggingOn false no events are logged, but every notice, Warning, Discard and Error
+/// message reaches the logger, naming what was wrong; and in state Error every refusal repeats the cause
 /// that put the instance there.
 #[test]
 fn warnings_discards_and_errors_reach_the_logger_with_logging_off() {
@@ -1590,13 +1590,18 @@ fn warnings_discards_and_errors_reach_the_logger_with_logging_off() {
         "{}",
         last.message
     );
-    // The wheel leaves the rail: a Warning.
+    // The wheel leaves the rail: fmi2OK (the physics working) with a notice, which reaches the
+    // logger with logging off, and the output says so.
     assert_eq!(fmu.step(0.0, 1e-4), OK);
     assert_eq!(fmu.set_real("trackIrregularity", -1e-3), OK);
-    assert_eq!(fmu.step(1e-4, 1e-4), WARNING);
-    let last = fmu.last().expect("the Warning reached the logger");
-    assert_eq!(last.status, WARNING);
+    assert_eq!(fmu.step(1e-4, 1e-4), OK);
+    let last = fmu.last().expect("the notice reached the logger");
+    assert_eq!(last.status, OK);
     assert!(last.message.contains("lost contact"), "{}", last.message);
+    let lost = vr("wheelRailContactLost");
+    let mut flag = FMI2_FALSE;
+    assert_eq!(unsafe { fmi2GetBoolean(fmu.c, &lost, 1, &mut flag) }, OK);
+    assert_eq!(flag, FMI2_TRUE);
     // A refused parameter: an Error naming it; every later refusal repeats it.
     fmu.assert_refused(fmu.set_real("rollerMass", 0.5), &["rollerMass"]);
     let cause = fmu.last_message();
@@ -1619,10 +1624,11 @@ fn warnings_discards_and_errors_reach_the_logger_with_logging_off() {
 }
 
 /// The accuracy guard: a substep above `accuracyLimitSubstep` (0.12 of the stability limit,
-/// ≈ 1.9 µs for Table 1) is accepted with a Warning at fmi2ExitInitializationMode naming the
-/// value, the limit and the expected error; the default 1 µs passes silently.
+/// ≈ 1.9 µs for Table 1) is accepted with fmi2OK at fmi2ExitInitializationMode (a deliberate
+/// choice: a strict master runs on) and a notice naming the value and the limit, delivered even
+/// with logging off; the default 1 µs passes silently.
 #[test]
-fn a_substep_beyond_the_accuracy_limit_is_accepted_with_a_warning() {
+fn a_substep_beyond_the_accuracy_limit_is_accepted_with_a_notice() {
     for (h, warned) in [(1e-5, true), (2e-6, true), (1e-6, false)] {
         let fmu = Fmu::with("accuracy", false, true);
         fmu.setup(Some(1.0));
@@ -1633,8 +1639,12 @@ fn a_substep_beyond_the_accuracy_limit_is_accepted_with_a_warning() {
         assert!((limit / (0.12 * fmu.real("stableSubstep")) - 1.0).abs() < 1e-12);
         assert!((1.5e-6..2.5e-6).contains(&limit), "{limit}");
         if warned {
-            assert_eq!(status, WARNING, "{h}");
-            let message = fmu.last_message();
+            assert_eq!(status, OK, "{h}");
+            let last = fmu
+                .last()
+                .expect("the notice reached the logger with logging off");
+            assert_eq!(last.status, OK);
+            let message = last.message;
             assert!(
                 message.contains("substepSize") && message.contains(&format!("{h:e}")),
                 "{message}"

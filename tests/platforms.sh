@@ -86,6 +86,12 @@ for case in healthy outer defects-track; do
     same "linux-$case.continued" "win-$case.continued"
 done
 
+echo "== a strict master (stops at any status above fmi2OK) runs ordinary runs to their end"
+for case in contact-loss coarse-substep; do
+    linux strict "$case"
+    windows strict "$case"
+done
+
 echo "== the Linux FMU state restored on each platform"
 for case in outer defects-track; do
     linux resume "linux-$case.state" "linux-resumed-$case"

@@ -290,17 +290,14 @@ impl Instance {
         self.log_event("fmi2ExitInitializationMode: model built");
         let h = self.parameters.substep_size;
         if h > accurate {
-            // Accepted (it is stable), but the user should know what it costs.
-            self.logger.log(
-                Fmi2Status::Warning,
-                &format!(
-                    "fmi2ExitInitializationMode: substepSize = {h:e} s exceeds {accurate:.3e} s, \
-                     the largest substep whose error stays below about 1 % for this bearing \
-                     (accuracyLimitSubstep); expect larger errors: docs/performance.md tabulates \
-                     them against the substep"
-                ),
-            );
-            return Ok(Fmi2Status::Warning);
+            // Accepted (it is stable) and returned with fmi2OK: a deliberate choice of the user,
+            // who should know what it costs (docs/fmi.md, "Status policy").
+            self.logger.notice(&format!(
+                "fmi2ExitInitializationMode: substepSize = {h:e} s exceeds {accurate:.3e} s, the \
+                 largest substep whose error stays below about 1 % for this bearing \
+                 (accuracyLimitSubstep); expect larger errors: docs/performance.md tabulates \
+                 them against the substep"
+            ));
         }
         Ok(Fmi2Status::Ok)
     }
@@ -599,17 +596,14 @@ impl Instance {
                 });
                 self.inputs = *model.inputs();
                 if losses_before == 0 && model.contact_loss_count() > 0 {
-                    // Once per run (docs/model.md §5: reported, never hidden); the output
+                    // Once per run, with fmi2OK: the wheel leaving the rail is the physics
+                    // working (docs/model.md §5), so a strict master runs on; the output
                     // wheelRailContactLost says it at every step where it happens.
-                    self.logger.log(
-                        Fmi2Status::Warning,
-                        &format!(
-                            "fmi2DoStep: the wheel lost contact with the rail in the step \
-                             {communication_point} s .. {end} s (wheel-rail force 0); \
-                             wheelRailContactLost reports every further loss"
-                        ),
-                    );
-                    return Ok(Fmi2Status::Warning);
+                    self.logger.notice(&format!(
+                        "fmi2DoStep: the wheel lost contact with the rail in the step \
+                         {communication_point} s .. {end} s (wheel-rail force 0); \
+                         wheelRailContactLost reports every further loss"
+                    ));
                 }
                 Ok(Fmi2Status::Ok)
             }

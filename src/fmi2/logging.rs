@@ -4,8 +4,9 @@
 //! Policy: messages with status Warning, Discard, Error or Fatal are always passed to the host,
 //! whatever `loggingOn` and the categories say (they are the only channel that says why a call
 //! was refused or what went wrong, as FMI 2.0.4 allows: the categories filter debug logging);
-//! event (OK) messages only when their category, or `logAll`, is switched on. `loggingOn` at
-//! instantiation switches every category.
+//! event (OK) messages only when their category, or `logAll`, is switched on, except notices
+//! ([`Logger::notice`]: events the user must hear of, returned with fmi2OK), which always pass.
+//! `loggingOn` at instantiation switches every category.
 
 use std::ffi::{CStr, CString};
 
@@ -104,6 +105,18 @@ impl Logger {
 
     pub fn is_enabled(&self, category: Category) -> bool {
         self.enabled[category.position()] || self.enabled[Category::All.position()]
+    }
+
+    /// A notice: an event the user should hear of whatever `loggingOn` says (the wheel left
+    /// the rail, a substep above the accuracy limit), logged with status fmi2OK in the events
+    /// category, for calls that return fmi2OK (docs/fmi.md, "Status policy").
+    pub fn notice(&self, message: &str) {
+        self.host.call(
+            &self.instance_name,
+            Fmi2Status::Ok,
+            Category::Events.name(),
+            &to_c_string(message),
+        );
     }
 
     /// Logs `message` with `status` in the category that status belongs to.

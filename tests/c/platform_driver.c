@@ -6,12 +6,19 @@
  *   platform_driver LIBRARY XML refusals            lifecycle refusals that need no Python
  *   platform_driver LIBRARY XML run CASE OUT        30 ms (300 steps of 0.1 ms) of CASE
  *   platform_driver LIBRARY XML resume STATE OUT    restore STATE (a file written by run), 10 ms more
+ *   platform_driver LIBRARY XML strict CASE         a strict master (it stops at the first status
+ *                                                   other than fmi2OK, as fmusim does) over an
+ *                                                   ordinary run: 100 steps of 1 ms
  *
  * CASE: healthy | outer | defects-track (outer, inner and roller defects on a generated track).
  * run writes OUT.outputs (every Real output after each of the first 200 steps, as IEEE doubles
  * in the machine's byte order, little-endian on both platforms), OUT.state (the serialized FMU
  * state after 20 ms) and OUT.continued (the outputs of the last 100 steps, run on without
- * interruption); resume writes OUT.outputs of its 100 steps, which must equal OUT.continued. Exit status 0 if every call answered as expected. */
+ * interruption); resume writes OUT.outputs of its 100 steps, which must equal OUT.continued.
+ * strict CASE: contact-loss (a rough generated track on Table 1's rigid support at 250 rad/s:
+ * the wheel leaves the rail) or coarse-substep (substepSize 5 us, above accuracyLimitSubstep);
+ * it must reach the end, and in contact-loss the wheel must have lost contact.
+ * Exit status 0 if every call answered as expected. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -67,6 +74,7 @@ static struct {
     fmi2TerminateTYPE *Terminate;
     fmi2ResetTYPE *Reset;
     fmi2GetRealTYPE *GetReal;
+    fmi2GetBooleanTYPE *GetBoolean;
     fmi2SetRealTYPE *SetReal;
     fmi2SetIntegerTYPE *SetInteger;
     fmi2DoStepTYPE *DoStep;
@@ -87,7 +95,7 @@ static struct {
 static int look_up(Library library) {
     LOOK_UP(Instantiate) LOOK_UP(FreeInstance) LOOK_UP(SetupExperiment)
     LOOK_UP(EnterInitializationMode) LOOK_UP(ExitInitializationMode) LOOK_UP(Terminate)
-    LOOK_UP(Reset) LOOK_UP(GetReal) LOOK_UP(SetReal) LOOK_UP(SetInteger) LOOK_UP(DoStep)
+    LOOK_UP(Reset) LOOK_UP(GetReal) LOOK_UP(GetBoolean) LOOK_UP(SetReal) LOOK_UP(SetInteger) LOOK_UP(DoStep)
     LOOK_UP(GetFMUstate) LOOK_UP(SetFMUstate) LOOK_UP(FreeFMUstate)
     LOOK_UP(SerializedFMUstateSize) LOOK_UP(SerializeFMUstate) LOOK_UP(DeSerializeFMUstate)
     return 1;
@@ -256,6 +264,48 @@ static int run(const char *name, const char *prefix) {
     return 0;
 }
 
+/* A strict master over an ordinary physical run (see the file's head). */
+static int strict(const char *name) {
+    fmi2Component c = instantiate();
+    fmi2Status s = fmi.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0);
+    if (s == fmi2OK) s = fmi.EnterInitializationMode(c);
+    if (strcmp(name, "contact-loss") == 0) {
+        set_integer(c, "track.source", 3);
+        set_integer(c, "track.seed", 1);
+        set_real(c, "shaftSpeed", 250.0);
+    } else if (strcmp(name, "coarse-substep") == 0) {
+        set_real(c, "substepSize", 5e-6);
+    } else {
+        fprintf(stderr, "unknown strict case %s\n", name);
+        return 2;
+    }
+    if (s == fmi2OK) s = fmi.ExitInitializationMode(c);
+    int done = 0, lost = 0;
+    const fmi2ValueReference lost_vr = vr("wheelRailContactLost");
+    while (s == fmi2OK && done < 100) {
+        s = fmi.DoStep(c, done * 1e-3, 1e-3, fmi2True);
+        if (s != fmi2OK) break;
+        fmi2Boolean now = fmi2False;
+        s = fmi.GetBoolean(c, &lost_vr, 1, &now);
+        lost |= now != fmi2False;
+        done++;
+    }
+    printf("strict %s: %d of 100 steps, last status %d, wheel-rail contact %s\n", name, done,
+           (int)s, lost ? "lost" : "kept");
+    if (s != fmi2OK || done != 100) {
+        fprintf(stderr, "strict %s: a strict master stops at status %d after %d steps (last "
+                "log: %s)\n", name, (int)s, done, last_message);
+        failures++;
+    }
+    if (strcmp(name, "contact-loss") == 0 && !lost) {
+        fprintf(stderr, "strict contact-loss: the wheel never lost contact\n");
+        failures++;
+    }
+    fmi.Terminate(c);
+    fmi.FreeInstance(c);
+    return 0;
+}
+
 static int resume(const char *state_path, const char *prefix) {
     size_t size = 0;
     char *blob = read_file(state_path, &size);
@@ -382,6 +432,8 @@ int main(int argc, char **argv) {
         status = refusals();
     else if (strcmp(argv[3], "run") == 0 && argc == 6)
         status = run(argv[4], argv[5]);
+    else if (strcmp(argv[3], "strict") == 0 && argc == 5)
+        status = strict(argv[4]);
     else if (strcmp(argv[3], "resume") == 0 && argc == 6)
         status = resume(argv[4], argv[5]);
     else {

@@ -115,7 +115,8 @@ def test_external_track_input_and_contact_loss(fmu_path):
     """track.source = external: trackIrregularityAtWheel is the input; the wheel-rail force
     responds to a small step with the small-signal stiffness 1.5 P0^(1/3)/G (read right after
     the set, before any step: the force is a direct function of the input); a 1 mm dip loses the
-    contact: fmi2Warning from that doStep only, with a log line, and wheelRailContactLost."""
+    contact: fmi2OK (the physics working, docs/fmi.md "Status policy"), one notice in the log at
+    the first loss, and wheelRailContactLost."""
     log = LogCapture()
     fmu = FmpyBackend(fmu_path, log=log)
     try:
@@ -160,11 +161,11 @@ def test_external_track_input_and_contact_loss(fmu_path):
             if len(fmu.statuses) == 5:
                 assert out["wheelRailContactLost"]
                 assert out["wheelRailForce"] == 0.0
-        assert fmu.statuses[4] == 1, fmu.statuses
-        assert fmu.statuses[5:] == [0] * 19, fmu.statuses
-        warnings = [m for s, _, m in log.records if s == 1]
-        print("warning:", warnings)
-        assert len(warnings) == 1 and "contact" in warnings[0].lower()
+        assert fmu.statuses[4:] == [0] * 20, fmu.statuses
+        notices = [m for s, _, m in log.records if "lost contact" in m]
+        print("notice:", notices)
+        assert len(notices) == 1 and [s for s, _, m in log.records if "lost contact" in m] == [0]
+        assert not [m for s, _, m in log.records if s != 0], log.records
     finally:
         fmu.close()
 

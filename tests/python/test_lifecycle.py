@@ -101,9 +101,10 @@ def test_serialized_state_continues_bit_identically_in_a_new_process(
 
 def test_refusals_and_warnings_reach_the_logger_with_logging_off(unzipdir, model_description):
     """fmpy's default, loggingOn = false: no events, but a refused NaN input (Discard), the
-    wheel-loss warning and a refused parameter (Error) each reach the logger callback naming the
-    variable, and a call in state Error repeats the cause."""
-    from fmpy.fmi2 import fmi2Discard, fmi2Warning
+    wheel-loss notice (with fmi2OK: the physics working) and a refused parameter (Error) each
+    reach the logger callback naming the variable, and a call in state Error repeats the
+    cause."""
+    from fmpy.fmi2 import fmi2Discard, fmi2OK
 
     log = LogCapture()
     slave = open_slave(unzipdir, model_description, log=log, logging_on=False)
@@ -120,9 +121,9 @@ def test_refusals_and_warnings_reach_the_logger_with_logging_off(unzipdir, model
         assert status == fmi2Discard and "shaftSpeed" in message, log.records
         slave.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-4)
         slave.setReal([vr["trackIrregularity"]], [-1e-3])
-        slave.fmi2DoStep(slave.component, 1e-4, 1e-4, fmi2True)
+        assert slave.fmi2DoStep(slave.component, 1e-4, 1e-4, fmi2True) == fmi2OK
         status, _, message = log.records[-1]
-        assert status == fmi2Warning and "lost contact" in message, log.records
+        assert status == fmi2OK and "lost contact" in message, log.records
         with pytest.raises(FMICallException):
             slave.setReal([vr["rollerMass"]], [0.5])
         status, _, cause = log.records[-1]
