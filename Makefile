@@ -1,7 +1,8 @@
 # Build, package, demo and check the AxleBoxBearing FMU. GNU make.
 #   make venv   Python environment in .venv (re-run when requirements.txt changes)
 #   make fmu    release library + packager -> target/fmu/AxleBoxBearing.fmu (linux64, and win64
-#               when the cross tools are installed: `make windows-tools`)
+#               when the cross tools are installed: `make windows-tools`); FMU=path writes it
+#               elsewhere. The same sources give the same bytes (no time stamps, no debug info)
 #   make demo   simulate the default experiment with fmpy -> results/demo.csv, results/demo.png
 #   make test   everything CI checks (see .ci/run)
 #   make test-valgrind  memcheck over a full lifecycle of the packaged library (C driver)
@@ -21,6 +22,9 @@ VENV_PYTHON := $(VENV)/bin/python
 VENV_STAMP := $(VENV)/.requirements-installed
 
 LIBRARY := target/release/libaxle_box_bearing.so
+# The library the FMU carries: LIBRARY without its debug information, which stays beside it
+# (PACKAGED_LIBRARY.debug, linked by .gnu_debuglink, for gdb and valgrind).
+PACKAGED_LIBRARY := target/fmu/linux64/AxleBoxBearing.so
 MODEL_DESCRIPTION := modelDescription/modelDescription.xml
 FMU := target/fmu/AxleBoxBearing.fmu
 
@@ -57,12 +61,16 @@ windows-tools:
 			-y -qq --no-install-recommends $(WIN_PACKAGES) > /dev/null && \
 		echo "windows-tools: installed $(WIN_PACKAGES)"; fi
 
+# No time stamps in the DLL, so that the same sources give the same FMU bytes: the linker's
+# (export table) by --no-insert-timestamp, strip's (PE header) by SOURCE_DATE_EPOCH=0.
 win64:
 	env RUSTC_BOOTSTRAP=1 RUSTC=/usr/bin/rustc \
 		CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
+		CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS="-C link-arg=-Wl,--no-insert-timestamp" \
 		/usr/bin/cargo build --release --lib -p axle_box_bearing --target $(WIN_TARGET) \
 		-Zbuild-std=std,panic_unwind --target-dir $(WIN_DIR)
-	x86_64-w64-mingw32-strip -o $(WIN_DLL) $(WIN_DIR)/$(WIN_TARGET)/release/axle_box_bearing.dll
+	SOURCE_DATE_EPOCH=0 x86_64-w64-mingw32-strip -o $(WIN_DLL) \
+		$(WIN_DIR)/$(WIN_TARGET)/release/axle_box_bearing.dll
 
 # Always delegated to cargo, which knows when nothing changed. The win64 DLL goes in when the
 # cross tools are installed; without them the FMU is linux64 only, and make says so.
@@ -71,8 +79,11 @@ fmu:
 	@if $(WIN_TOOLS_PRESENT); then $(MAKE) --no-print-directory win64; else rm -f $(WIN_DLL); \
 		echo "note: win64 cross tools not installed ($(WIN_PACKAGES)): packaging linux64 only;" \
 			"\`make windows-tools\` installs them"; fi
+	mkdir -p $(dir $(PACKAGED_LIBRARY))
+	objcopy --only-keep-debug $(LIBRARY) $(PACKAGED_LIBRARY).debug
+	objcopy --strip-debug --add-gnu-debuglink=$(PACKAGED_LIBRARY).debug $(LIBRARY) $(PACKAGED_LIBRARY)
 	cargo run --release -p fmu-packaging -- \
-		--library $(LIBRARY) \
+		--library $(PACKAGED_LIBRARY) \
 		$$(if [[ -f $(WIN_DLL) ]]; then echo --windows-library $(WIN_DLL); fi) \
 		--model-description $(MODEL_DESCRIPTION) \
 		--output $(FMU)
@@ -114,6 +125,9 @@ test-valgrind: fmu venv
 		tests/c/lifecycle_driver.c -ldl
 	$(VENV_PYTHON) -c 'import sys, zipfile; open(sys.argv[2], "wb").write(zipfile.ZipFile(sys.argv[1]).read("binaries/linux64/AxleBoxBearing.so"))' \
 		$(FMU) $(VALGRIND_DIR)/AxleBoxBearing.so
+	# Its debug information beside it, where valgrind looks for the .gnu_debuglink file (the
+	# suppressions name inlined functions).
+	cp $(PACKAGED_LIBRARY).debug $(VALGRIND_DIR)/
 	valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite --quiet \
 		--keep-debuginfo=yes --suppressions=tests/c/valgrind.supp \
 		$(VALGRIND_DIR)/lifecycle_driver $(CURDIR)/$(VALGRIND_DIR)/AxleBoxBearing.so \

@@ -306,7 +306,7 @@ fn real_time_factors() {
         chosen.name(),
         warning.map(|w| format!(" ({w})")).unwrap_or_default()
     );
-    println!("   chosen because: {}", choice.reason);
+    println!("   chosen because: {}", choice.reason());
     let cases: [Case; 3] = [
         ("healthy Table 1", healthy),
         ("outer-race defect 3.132 mm at π/2", outer_defect),

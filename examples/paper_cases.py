@@ -201,7 +201,7 @@ def main() -> int:
         "f_i": lines[("inner", False)].frequency,
         "f_r": lines[("roller", False)].frequency / 2,
     }
-    rows = ["| quantity | theory (docs/model.md §10) [Hz] | paper Table 3 [Hz] | simulated [Hz] | "
+    rows = ["| quantity | theory (closed forms, Appendix A corrected) [Hz] | paper Table 3 [Hz] | simulated [Hz] | "
             "simulated vs theory |", "|---|---|---|---|---|"]
     for q in theory:
         rows.append(f"| {q} | {theory[q]:.5f} | {PAPER_TABLE3[q]} | {measured[q]:.4f} | "

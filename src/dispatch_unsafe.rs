@@ -43,14 +43,50 @@ pub enum Isa {
     Avx512,
 }
 
-/// The path of a process and why it was chosen.
+/// The path of a process and why it was chosen. Plain data but for a warning: the choice of a
+/// process lives in a static, and a heap block there would be left behind by every unload of
+/// the library (valgrind counts it as lost after dlclose).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Choice {
     pub isa: Isa,
-    /// How it was chosen, for the instantiation log: forced, or timed with the figures.
-    pub reason: String,
+    /// How it was chosen.
+    pub how: How,
     /// Set when `AXLEBOXBEARING_ISA` could not be honoured.
     pub warning: Option<String>,
+}
+
+/// How a path was chosen.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum How {
+    /// Named by `AXLEBOXBEARING_ISA`.
+    Forced,
+    /// The only path this processor runs.
+    Only,
+    /// The fastest of the runnable paths: each path's best time per substep [s], in the order
+    /// of [`Isa::ALL`] (`None`: not runnable here).
+    Timed([Option<f64>; 3]),
+}
+
+impl Choice {
+    /// Why this path, for the instantiation log and the bench.
+    pub fn reason(&self) -> String {
+        match self.how {
+            How::Forced => format!("forced by AXLEBOXBEARING_ISA={}", self.isa.name()),
+            How::Only => "the only path this processor runs".to_string(),
+            How::Timed(times) => {
+                let figures = Isa::ALL
+                    .iter()
+                    .zip(times)
+                    .filter_map(|(isa, t)| t.map(|t| format!("{} {:.2} us", isa.name(), t * 1e6)))
+                    .collect::<Vec<_>>()
+                    .join(", ");
+                format!(
+                    "the fastest of the paths this processor runs, timed per substep at \
+                     instantiation: {figures}"
+                )
+            }
+        }
+    }
 }
 
 /// Substeps of one timing trial, and the rounds of trials (each round times every path once,
@@ -107,7 +143,7 @@ impl Isa {
         {
             Some(&isa) if isa.supported() => Choice {
                 isa,
-                reason: format!("forced by AXLEBOXBEARING_ISA={}", isa.name()),
+                how: How::Forced,
                 warning: None,
             },
             Some(&isa) => fallback(format!(
@@ -139,7 +175,7 @@ impl Isa {
         if paths.len() == 1 {
             return Choice {
                 isa: paths[0],
-                reason: "the only path this processor runs".to_string(),
+                how: How::Only,
                 warning: None,
             };
         }
@@ -149,21 +185,17 @@ impl Isa {
             .enumerate()
             .min_by(|a, b| a.1.cmp(b.1))
             .expect("at least one path");
-        let figures = paths
-            .iter()
-            .zip(&times)
-            .map(|(isa, t)| {
-                let per_substep = t.as_secs_f64() / TIMING_SUBSTEPS as f64;
-                format!("{} {:.2} us", isa.name(), per_substep * 1e6)
-            })
-            .collect::<Vec<_>>()
-            .join(", ");
+        let mut per_substep = [None; 3];
+        for (isa, t) in paths.iter().zip(&times) {
+            let k = Isa::ALL
+                .iter()
+                .position(|i| i == isa)
+                .expect("a path of ALL");
+            per_substep[k] = Some(t.as_secs_f64() / TIMING_SUBSTEPS as f64);
+        }
         Choice {
             isa: paths[best],
-            reason: format!(
-                "the fastest of the paths this processor runs, timed per substep at \
-                 instantiation: {figures}"
-            ),
+            how: How::Timed(per_substep),
             warning: None,
         }
     }
@@ -239,7 +271,7 @@ mod tests {
     fn timed() -> Choice {
         Choice {
             isa: Isa::Baseline,
-            reason: "timed (stand-in)".to_string(),
+            how: How::Only,
             warning: None,
         }
     }
@@ -251,9 +283,9 @@ mod tests {
         assert_eq!(Isa::choose(Some("baseline"), timed).isa, Isa::Baseline);
         let forced = Isa::choose(Some(" Baseline "), timed);
         assert_eq!(forced.isa, Isa::Baseline);
-        assert_eq!(forced.reason, "forced by AXLEBOXBEARING_ISA=baseline");
+        assert_eq!(forced.reason(), "forced by AXLEBOXBEARING_ISA=baseline");
         let unknown = Isa::choose(Some("sse9"), timed);
-        assert_eq!(unknown.reason, timed().reason);
+        assert_eq!(unknown.how, timed().how);
         assert!(
             unknown
                 .warning
@@ -281,7 +313,7 @@ mod tests {
         if paths.len() > 1 {
             for isa in &paths {
                 assert!(
-                    choice.reason.contains(&format!("{} ", isa.name())),
+                    choice.reason().contains(&format!("{} ", isa.name())),
                     "{choice:?}"
                 );
             }

@@ -137,7 +137,7 @@ pub fn instantiate(arguments: InstantiateArguments) -> Option<Box<Instance>> {
         "fmi2Instantiate: instantiated; the model steps on the {} instruction-set path, {} \
          (AXLEBOXBEARING_ISA = baseline, avx2 or avx512 forces one; all give the same bits)",
         choice.isa.name(),
-        choice.reason
+        choice.reason()
     ));
     Some(Box::new(instance))
 }

@@ -157,6 +157,42 @@ def test_packaged_model_description_is_the_checked_source(xml_text):
     assert xml_text == source.read_text(encoding="utf-8")
 
 
+def test_the_packaged_library_carries_no_debug_information_and_links_it(library_path):
+    """The FMU's Linux library is stripped of its debug information (a sixth of the size), which
+    stays beside the packaged copy for gdb and valgrind, named in its .gnu_debuglink."""
+    sections = subprocess.run(["readelf", "-S", "-W", str(library_path)], capture_output=True,
+                              text=True, check=True).stdout
+    assert ".debug_info" not in sections and ".debug_line" not in sections, sections
+    assert ".gnu_debuglink" in sections and ".symtab" in sections, sections
+    root = Path(__file__).resolve().parents[2]
+    beside = root / "target" / "fmu" / "linux64" / "AxleBoxBearing.so.debug"
+    debug = subprocess.run(["readelf", "-S", "-W", str(beside)], capture_output=True, text=True,
+                           check=True).stdout
+    assert ".debug_info" in debug, debug
+    print(f"{library_path.stat().st_size} bytes packaged, {beside.stat().st_size} of debug info")
+
+
+def test_the_same_sources_give_the_same_fmu_bytes(fmu_path, tmp_path):
+    """Packaging again from the same sources gives the same bytes: no time stamp in the DLL's
+    header or export table, none in the zip, the libraries stripped the same way."""
+    root = Path(__file__).resolve().parents[2]
+    again = tmp_path / "again.fmu"
+    done = subprocess.run(["make", "-s", "-C", str(root), "fmu", f"FMU={again}"],
+                          capture_output=True, text=True, timeout=900)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert again.read_bytes() == fmu_path.read_bytes(), "the FMU differs when packaged again"
+    with zipfile.ZipFile(fmu_path) as archive:
+        names = archive.namelist()
+        for info in archive.infolist():
+            assert info.date_time == (1980, 1, 1, 0, 0, 0), info
+    if "binaries/win64/AxleBoxBearing.dll" in names:
+        with zipfile.ZipFile(fmu_path) as archive:
+            dll = archive.read("binaries/win64/AxleBoxBearing.dll")
+        pe = int.from_bytes(dll[0x3C:0x40], "little")
+        assert dll[pe:pe + 4] == b"PE\0\0"
+        assert int.from_bytes(dll[pe + 8:pe + 12], "little") == 0, "PE header time stamp"
+
+
 def test_guid_is_compiled_into_the_library(library_path, model_description):
     found = model_description.guid.encode("ascii") in library_path.read_bytes()
     assert found, f"GUID {model_description.guid} of the XML is not in {library_path.name}"
