@@ -28,7 +28,7 @@ PACKAGED_LIBRARY := target/fmu/linux64/AxleBoxBearing.so
 MODEL_DESCRIPTION := modelDescription/modelDescription.xml
 FMU := target/fmu/AxleBoxBearing.fmu
 
-.PHONY: shim venv fmu win64 windows-tools demo test test-valgrind test-platforms bench accuracy \
+.PHONY: shim venv fmu win64 windows-tools system-packages demo test test-valgrind test-platforms bench accuracy \
 	profile profile-abi clean distclean
 
 # The bench executable cargo built (its file name carries a hash).
@@ -55,11 +55,18 @@ WIN_TOOLS_PRESENT = [[ $$(dpkg-query -W -f='$${Status}\n' $(WIN_PACKAGES) 2>/dev
 	| grep -c 'install ok installed') == $(words $(WIN_PACKAGES)) ]]
 SUDO := $(if $(filter 0,$(shell id -u)),,sudo)
 
-windows-tools:
-	@if $(WIN_TOOLS_PRESENT); then echo "windows-tools: $(WIN_PACKAGES) installed"; else \
+# What make test needs from Debian beyond the basics: the win64 cross tools and Wine, and Intel
+# TBB, which the Ecos co-simulation engine (ecospy, an importer the tests run) links against.
+SYSTEM_PACKAGES := $(WIN_PACKAGES) libtbb12
+SYSTEM_PACKAGES_PRESENT = [[ $$(dpkg-query -W -f='$${Status}\n' $(SYSTEM_PACKAGES) 2>/dev/null \
+	| grep -c 'install ok installed') == $(words $(SYSTEM_PACKAGES)) ]]
+
+windows-tools: system-packages
+system-packages:
+	@if $(SYSTEM_PACKAGES_PRESENT); then echo "system-packages: $(SYSTEM_PACKAGES) installed"; else \
 		$(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install \
-			-y -qq --no-install-recommends $(WIN_PACKAGES) > /dev/null && \
-		echo "windows-tools: installed $(WIN_PACKAGES)"; fi
+			-y -qq --no-install-recommends $(SYSTEM_PACKAGES) > /dev/null && \
+		echo "system-packages: installed $(SYSTEM_PACKAGES)"; fi
 
 # No time stamps in the DLL, so that the same sources give the same FMU bytes: the linker's
 # (export table) by --no-insert-timestamp, strip's (PE header) by SOURCE_DATE_EPOCH=0.
@@ -98,7 +105,7 @@ $(SHIM): tests/c/logger_shim.c
 	mkdir -p $(dir $(SHIM))
 	gcc -std=c99 -Wall -Wextra -Werror -O1 -g -shared -fPIC -o $@ $<
 
-test: shim windows-tools
+test: shim system-packages
 	cargo fmt --all -- --check
 	cargo clippy --workspace --all-targets -- -D warnings
 	cargo test --release --workspace

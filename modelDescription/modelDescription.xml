@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AxleBoxBearing"
-  guid="{ab15cbec-f33e-783f-b412-828fe0dea607}"
+  guid="{e636ccdd-d62c-1cdc-15a7-1dc4f0618a0c}"
   description="Gupta-type dynamic model of a high-speed-train axle-box cylindrical roller bearing (rollers, rings, housing support, Hertzian wheel-rail contact). Frame: X shaft axis, Y horizontal, Z vertical up; azimuth from +Y towards +Z; load zone at the top."
   version="0.1.0"
   generationTool="AxleBoxBearing (hand-maintained XML; build.rs generates the Rust binding)"
@@ -999,6 +999,18 @@
     <!-- 210 -->
     <ScalarVariable name="sensor.acceleration.z" valueReference="71" causality="output" variability="continuous" initial="calculated" description="Housing acceleration along Z (positive up) as a sensor delivers it: outerRing.acceleration.z through the accelerometer and the anti-alias filter, integrated at every substep">
       <Real declaredType="Acceleration"/>
+    </ScalarVariable>
+    <!-- 211 -->
+    <ScalarVariable name="track.sourceAsInteger" valueReference="72" causality="parameter" variability="fixed" initial="exact" description="track.source as an Integer, for importers that cannot set Enumerations (libcosim, Ecos): 1 none, 2 germanLowDisturbance, 3 germanHighDisturbance, 4 external. The same setting: setting either sets both, reading either gives the last one set">
+      <Integer min="1" max="4" start="1"/>
+    </ScalarVariable>
+    <!-- 212 -->
+    <ScalarVariable name="wheelRail.modeAsInteger" valueReference="73" causality="parameter" variability="fixed" initial="exact" description="wheelRail.mode as an Integer, for importers that cannot set Enumerations (libcosim, Ecos): 1 hertz, 2 external. The same setting: setting either sets both, reading either gives the last one set">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- 213 -->
+    <ScalarVariable name="contactDampingModelAsInteger" valueReference="74" causality="parameter" variability="fixed" initial="exact" description="contactDampingModel as an Integer, for importers that cannot set Enumerations (libcosim, Ecos): 1 constant, 2 dampingRatio. The same setting: setting either sets both, reading either gives the last one set">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>
 

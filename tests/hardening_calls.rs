@@ -1673,3 +1673,44 @@ fn every_deviation_changes_the_standard_somewhere() {
         }
     }
 }
+
+/// In Initialization Mode a master may read before its settings are complete (libcosim reads
+/// every variable after setting the Integers and before the Reals): what needs a model that the
+/// settings so far do not give reads as NaN with one fmi2Warning, the instance stays usable, and
+/// once the settings are complete the values are computed; fmi2ExitInitializationMode refuses
+/// settings that stay incomplete.
+#[test]
+fn reading_before_the_settings_are_complete_is_a_warning_not_an_error() {
+    let fmu = Fmu::new();
+    fmu.setup(Some(1.0));
+    fmu.enter();
+    assert_eq!(fmu.set_integer("wheelRail.modeAsInteger", 2), OK); // external, force still 0
+    let (status, clearance) = fmu.get_real("radialClearance");
+    assert_eq!(status, WARNING, "{}", fmu.last_message());
+    assert!(clearance.is_nan());
+    assert!(
+        fmu.last_message()
+            .contains("fmi2ExitInitializationMode checks them")
+    );
+    assert_eq!(
+        fmu.integer("wheelRail.mode"),
+        2,
+        "the twin is the same setting"
+    );
+    assert_eq!(fmu.set_real("wheelRailForce.input", 31_000.0), OK);
+    let (status, clearance) = fmu.get_real("radialClearance");
+    assert_eq!((status, clearance.is_finite()), (OK, true));
+    fmu.exit();
+    assert_eq!(fmu.real("wheelRailForce"), 31_000.0);
+
+    // Settings that stay incomplete are refused when initialization ends.
+    let fmu = Fmu::new();
+    fmu.setup(Some(1.0));
+    fmu.enter();
+    assert_eq!(fmu.set_integer("wheelRail.mode", 2), OK);
+    assert_eq!(fmu.get_real("wheelRailForce").0, WARNING);
+    fmu.assert_refused(
+        unsafe { fmi2ExitInitializationMode(fmu.c) },
+        &["fmi2ExitInitializationMode"],
+    );
+}

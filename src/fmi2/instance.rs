@@ -425,6 +425,11 @@ impl Instance {
         value_references: &[u32],
         mut store: impl FnMut(usize, Value),
     ) -> Outcome {
+        // In Initialization Mode the settings may be incomplete while a master reads (libcosim
+        // reads every variable between setting the Integers and the Reals): what cannot be
+        // computed yet reads as NaN (false, 0) with one fmi2Warning, and the instance stays
+        // usable; fmi2ExitInitializationMode checks the settings for good.
+        let mut not_yet: Option<String> = None;
         for (position, &value_reference) in value_references.iter().enumerate() {
             let info = match self.lookup(function, value_reference) {
                 Ok(info) => info,
@@ -436,11 +441,21 @@ impl Instance {
             if variables::needs_model(info)
                 && let Err(message) = self.ensure_outputs()
             {
-                return refuse(format!(
-                    "{}: {} cannot be computed: {message}",
+                if self.state != LifecycleState::InitializationMode {
+                    return refuse(format!(
+                        "{}: {} cannot be computed: {message}",
+                        function.c_name(),
+                        info.name
+                    ));
+                }
+                store(position, variables::not_computable(info.value_type));
+                not_yet.get_or_insert(format!(
+                    "{}: {} and what else needs the model read as NaN (false, 0): the settings \
+                     so far give no model ({message}); fmi2ExitInitializationMode checks them",
                     function.c_name(),
                     info.name
                 ));
+                continue;
             }
             let view = View {
                 parameters: &self.parameters,
@@ -457,6 +472,10 @@ impl Instance {
                     return refuse(format!("{}: {}: {message}", function.c_name(), info.name));
                 }
             }
+        }
+        if let Some(message) = not_yet {
+            self.logger.log(Fmi2Status::Warning, &message);
+            return Ok(Fmi2Status::Warning);
         }
         Ok(Fmi2Status::Ok)
     }

@@ -94,7 +94,9 @@ pub fn read(variable: Variable, view: &View<'_>) -> Result<Value, String> {
         V::YoungsModulus => real(p.youngs_modulus),
         V::PoissonRatio => real(p.poisson_ratio),
         V::ContactDamping => real(p.contact_damping),
-        V::ContactDampingModel => Value::Integer(p.contact_damping_model as i32),
+        V::ContactDampingModel | V::ContactDampingModelAsInteger => {
+            Value::Integer(p.contact_damping_model as i32)
+        }
         V::ContactDampingRatio => real(p.contact_damping_ratio),
         V::SupportStiffness => real(p.support_stiffness),
         V::SupportDamping => real(p.support_damping),
@@ -113,13 +115,13 @@ pub fn read(variable: Variable, view: &View<'_>) -> Result<Value, String> {
         V::RollerDefectRoller => {
             Value::Integer(i32::try_from(p.roller_defect_roller).unwrap_or(i32::MAX))
         }
-        V::TrackSource => Value::Integer(p.track_source as i32),
+        V::TrackSource | V::TrackSourceAsInteger => Value::Integer(p.track_source as i32),
         // The seed is stored as the bit pattern of the FMI Integer that set it.
         V::TrackSeed => Value::Integer(p.track_seed as u32 as i32),
         V::TrackWavelengthMin => real(p.track_wavelength_min),
         V::TrackWavelengthMax => real(p.track_wavelength_max),
         V::TrackLength => real(p.track_length),
-        V::WheelRailMode => Value::Integer(p.wheel_rail_mode as i32),
+        V::WheelRailMode | V::WheelRailModeAsInteger => Value::Integer(p.wheel_rail_mode as i32),
 
         V::RadialClearance => real(derived()?.radial_clearance),
         V::ContactStiffness => real(derived()?.contact_stiffness),
@@ -389,7 +391,7 @@ pub fn write(
         V::YoungsModulus => p.youngs_modulus = as_real(value)?,
         V::PoissonRatio => p.poisson_ratio = as_real(value)?,
         V::ContactDamping => p.contact_damping = as_real(value)?,
-        V::ContactDampingModel => {
+        V::ContactDampingModel | V::ContactDampingModelAsInteger => {
             p.contact_damping_model = as_enumeration(
                 name,
                 value,
@@ -415,14 +417,14 @@ pub fn write(
         V::InnerRaceDefectAngularPosition => p.inner_race_defect_position = as_real(value)?,
         V::RollerDefectWidth => p.roller_defect_width = as_real(value)?,
         V::RollerDefectRoller => p.roller_defect_roller = as_count(name, value)?,
-        V::TrackSource => {
+        V::TrackSource | V::TrackSourceAsInteger => {
             p.track_source = as_enumeration(name, value, TrackSource::from_index, "TrackSource")?
         }
         V::TrackSeed => p.track_seed = u64::from(as_integer(value)? as u32),
         V::TrackWavelengthMin => p.track_wavelength_min = as_real(value)?,
         V::TrackWavelengthMax => p.track_wavelength_max = as_real(value)?,
         V::TrackLength => p.track_length = as_real(value)?,
-        V::WheelRailMode => {
+        V::WheelRailMode | V::WheelRailModeAsInteger => {
             p.wheel_rail_mode =
                 as_enumeration(name, value, WheelRailMode::from_index, "WheelRailMode")?
         }
@@ -487,6 +489,17 @@ pub fn write(
         | V::Distance => return Err(WriteError::NotSettable),
     }
     Ok(())
+}
+
+/// What a variable that needs the model reads as while the settings of Initialization Mode do
+/// not yet give one: NaN, false or 0.
+pub fn not_computable(value_type: ValueType) -> Value {
+    match value_type {
+        ValueType::Real => Value::Real(f64::NAN),
+        ValueType::Integer => Value::Integer(0),
+        ValueType::Boolean => Value::Boolean(false),
+        ValueType::String => Value::String(""),
+    }
 }
 
 /// The FMI type name, for messages.
@@ -581,8 +594,8 @@ mod tests {
             );
             checked += 1;
         }
-        // 36 parameters and 9 inputs.
-        assert_eq!(checked, 45);
+        // 36 parameters, the Integer twins of the 3 Enumeration parameters and 9 inputs.
+        assert_eq!(checked, 48);
     }
 
     /// Model errors are logged with the FMI names of what they are about.
