@@ -1714,3 +1714,38 @@ fn reading_before_the_settings_are_complete_is_a_warning_not_an_error() {
         &["fmi2ExitInitializationMode"],
     );
 }
+
+/// Restoring an FMU state taken with other parameters replaces this instance's parameters (the
+/// state carries them): the notice names each one with both values; a state with the same
+/// parameters restores without it.
+#[test]
+fn restoring_a_state_of_other_parameters_says_which_it_replaces() {
+    let donor = Fmu::new();
+    donor.setup(Some(1.0));
+    donor.enter();
+    assert_eq!(donor.set_real("rollerMass", 0.25), OK);
+    assert_eq!(donor.set_integer("contactDampingModel", 2), OK);
+    donor.exit();
+    let state = donor.get_state();
+    let fmu = Fmu::with("restore", false, true);
+    fmu.initialize();
+    let before = fmu.log_len();
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, OK);
+    let lines = fmu.messages_since(before);
+    assert_eq!(lines.len(), 1, "{lines:?}");
+    assert!(
+        lines[0].contains("rollerMass 0.2 -> 0.25")
+            && lines[0].contains("contactDampingModel 1 -> 2")
+            && !lines[0].contains("AsInteger")
+            && !lines[0].contains("rollerDiameter"),
+        "{}",
+        lines[0]
+    );
+    assert_eq!(fmu.real("rollerMass"), 0.25);
+    let same = fmu.get_state();
+    let before = fmu.log_len();
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, same) }, OK);
+    assert!(fmu.messages_since(before).is_empty());
+    fmu.free_state(same);
+    donor.free_state(state);
+}

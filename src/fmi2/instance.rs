@@ -795,6 +795,15 @@ impl Instance {
             },
             None => None,
         };
+        // The state carries its parameters, so restoring replaces this instance's: say which.
+        let replaced = replaced_parameters(&self.parameters, &state.parameters);
+        if !replaced.is_empty() {
+            self.logger.notice(&format!(
+                "fmi2SetFMUstate: the FMU state was taken with other parameters, which replace \
+                 this instance's: {}",
+                replaced.join(", ")
+            ));
+        }
         self.state = state.lifecycle;
         self.time = state.time;
         self.start_time = state.start_time;
@@ -864,4 +873,38 @@ fn wrong_status_kind<T>(function: &str, kind: i32) -> Outcome<T> {
     refuse(format!(
         "{function}: status kind {kind} is not available through this function"
     ))
+}
+
+/// "name old -> new" for every parameter (causality parameter, by its FMI name) whose value
+/// differs between `current` and `restored`.
+fn replaced_parameters(current: &Parameters, restored: &Parameters) -> Vec<String> {
+    let inputs = Inputs::default();
+    let view = |parameters| View {
+        parameters,
+        inputs: &inputs,
+        computed: None,
+    };
+    interface::VARIABLES
+        .iter()
+        // The Integer twins of the Enumerations are the same settings: named once.
+        .filter(|info| info.causality == Causality::Parameter && !info.name.ends_with("AsInteger"))
+        .filter_map(|info| {
+            let before = variables::read(info.variable, &view(current)).ok()?;
+            let after = variables::read(info.variable, &view(restored)).ok()?;
+            let differ = match (before, after) {
+                (Value::Real(a), Value::Real(b)) => a.to_bits() != b.to_bits(),
+                (a, b) => a != b,
+            };
+            differ.then(|| format!("{} {} -> {}", info.name, show(before), show(after)))
+        })
+        .collect()
+}
+
+fn show(value: Value) -> String {
+    match value {
+        Value::Real(x) => format!("{x}"),
+        Value::Integer(n) => format!("{n}"),
+        Value::Boolean(b) => format!("{b}"),
+        Value::String(text) => format!("{text:?}"),
+    }
 }
