@@ -2,7 +2,7 @@
 //!
 //! δ^(10/9) and e^x come from the branch-free kernels of `fastmath.rs` (within 4 and 2 ulp of
 //! exact; see there). Every law here is branch-free too, so the race-contact pass evaluates
-//! them over chunks of contacts that vectorize (dynamics.rs).
+//! them over chunks of contacts that vectorize (race_contacts.rs).
 
 use super::elementary;
 use super::fastmath;
@@ -26,8 +26,8 @@ pub enum ContactDamping {
     Ratio(f64),
 }
 
-/// The contact laws of one bearing: Hertz stiffness K_c [N/m^(10/9)], damping and the tables of
-/// the powers they need.
+/// The contact laws of one bearing: Hertz stiffness K_c [N/m^(10/9)], the damping model and
+/// the damping constant each law needs, computed once (δ^(10/9) and e^x come from `fastmath`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactLaws {
     pub stiffness: f64,
@@ -182,7 +182,7 @@ mod tests {
 
     /// A roller (0.2 kg) pressed between two rigid races by 5 kN and released from a small
     /// displacement rings down with the logarithmic decrement of the chosen ζ (within 5 %), with
-    /// the effective mass m_b/2 per contact that dynamics.rs uses.
+    /// the effective mass m_b/2 per contact that the race and roller contacts use (constants.rs).
     #[test]
     fn roller_between_races_decays_with_the_chosen_damping_ratio() {
         use super::super::integrator::{Rk4Workspace, rk4_step};

@@ -19,13 +19,13 @@
 
 use nalgebra::{Matrix4, Vector4};
 
+use super::api::Model;
+use super::constants::{Constants, wheel_rail_force};
 use super::defects::{inner_race_angle, outer_race_angle, roller_angles};
-use super::dynamics::{
-    Constants, INNER_VZ, INNER_Y, INNER_Z, Model, OUTER_VZ, OUTER_Y, OUTER_Z, wheel_rail_force,
-};
 use super::elementary;
 use super::error::ModelError;
 use super::input_trajectory::{Input, InputDerivatives};
+use super::layout::{INNER_VZ, INNER_Y, INNER_Z, OUTER_VZ, OUTER_Y, OUTER_Z};
 use super::parameters::{GRAVITY, Inputs, MAX_ROLLERS, WheelRailMode};
 use super::track::TrackSource;
 

@@ -1,5 +1,5 @@
 //! The Hertz power δ^(10/9) and e^x, branch-free and table-free: the kernels of the race-contact
-//! pass (dynamics.rs), which evaluates them over chunks of eight contacts.
+//! pass (race_contacts.rs), which evaluates them over chunks of eight contacts.
 //!
 //! Every operation is an IEEE basic operation (+, −, ×, ÷, comparisons and selects) or an
 //! integer operation on the bits; there are no table loads, no branches and no fused

@@ -5,10 +5,15 @@
 //! Track Irregularities". Equation numbers (Eq. n) are the paper's.
 #![forbid(unsafe_code)]
 
+mod api;
+mod azimuth;
+mod constants;
 mod contact;
+mod defect_rows;
 mod defects;
-mod dynamics;
+mod derivatives;
 pub mod elementary;
+mod energy;
 mod equilibrium;
 mod error;
 mod fastmath;
@@ -16,12 +21,15 @@ mod fastmath_constants;
 mod frequencies;
 mod input_trajectory;
 mod integrator;
+mod layout;
 mod parameters;
+mod race_contacts;
+mod roller_passes;
 mod sensor;
 mod track;
 
+pub use api::{Model, ModelSnapshot, Outputs, RingMotion, RollerState};
 pub use defects::DefectShape;
-pub use dynamics::{Model, ModelSnapshot, Outputs, RingMotion, RollerState};
 pub use error::ModelError;
 pub use frequencies::Frequencies;
 pub use input_trajectory::{

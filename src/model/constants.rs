@@ -1,0 +1,171 @@
+//! [`Constants`]: the constants of the equations of motion, computed once from the parameters
+//! and derived values, with the wheel–rail contact (Eq. 13) and the track irregularity under the
+//! wheel.
+
+use super::contact::{ContactDamping, ContactLaws};
+use super::defects::Defects;
+use super::elementary;
+use super::layout::{DISTANCE, INNER_Z, RollerLayout};
+use super::parameters::{ContactDampingModel, Derived, Inputs, Parameters, WheelRailMode};
+use super::sensor::SensorChain;
+use super::track::{TrackProfile, TrackSource};
+
+/// Constants of the equations of motion, computed once from parameters and derived values.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Constants {
+    pub layout: RollerLayout,
+    /// Hertz stiffness, damping and traction of every contact (Eqs. 2, 4–6).
+    pub contact: ContactLaws,
+    pub roller_radius: f64,
+    pub roller_diameter: f64,
+    /// d_b² (1 + 1e-12): two rollers whose centres are closer than its square root may touch
+    /// (the margin keeps a touching pair from being missed by the squared-distance test).
+    pub pair_contact_limit: f64,
+    pub inner_radius: f64,
+    pub outer_radius: f64,
+    pub pitch_radius: f64,
+    pub roller_mass: f64,
+    /// Effective mass of every roller contact for the damping-ratio law, m_b/2: a loaded roller
+    /// between the two races (two equal contacts on one mass) and two rollers against each
+    /// other (reduced mass m_b/2) then both ring down with the chosen ζ.
+    pub contact_mass: f64,
+    pub roller_inertia: f64,
+    pub inner_mass: f64,
+    pub outer_mass: f64,
+    pub support_stiffness: f64,
+    pub support_damping: f64,
+    pub wheel_rail_constant: f64,
+    /// P0^(2/3) [N^(2/3)].
+    pub static_load_two_thirds: f64,
+    pub traction: bool,
+    pub defects: Defects,
+    pub wheel_radius: f64,
+    pub track_source: TrackSource,
+    /// The generated profile when the track source is a spectrum.
+    pub track: Option<TrackProfile>,
+    pub wheel_rail_mode: WheelRailMode,
+    /// The accelerometer and anti-alias filter on the housing acceleration.
+    pub sensor: SensorChain,
+}
+
+impl Constants {
+    pub fn new(parameters: &Parameters, derived: &Derived) -> Constants {
+        Constants {
+            wheel_radius: parameters.wheel_radius,
+            track_source: parameters.track_source,
+            track: parameters.track_profile(derived),
+            wheel_rail_mode: parameters.wheel_rail_mode,
+            sensor: SensorChain::new(
+                parameters.sensor_bandwidth,
+                parameters.sensor_anti_alias_cutoff,
+            ),
+            layout: RollerLayout {
+                n: parameters.roller_count,
+            },
+            contact: ContactLaws::new(
+                derived.contact_stiffness,
+                match parameters.contact_damping_model {
+                    ContactDampingModel::Constant => {
+                        ContactDamping::Constant(parameters.contact_damping)
+                    }
+                    ContactDampingModel::DampingRatio => {
+                        ContactDamping::Ratio(parameters.contact_damping_ratio)
+                    }
+                },
+            ),
+            roller_radius: derived.roller_radius,
+            roller_diameter: parameters.roller_diameter,
+            pair_contact_limit: parameters.roller_diameter
+                * parameters.roller_diameter
+                * (1.0 + 1e-12),
+            inner_radius: derived.inner_radius,
+            outer_radius: derived.outer_radius,
+            pitch_radius: derived.pitch_radius,
+            roller_mass: parameters.roller_mass,
+            contact_mass: 0.5 * parameters.roller_mass,
+            roller_inertia: derived.roller_inertia,
+            inner_mass: parameters.inner_ring_mass,
+            outer_mass: parameters.outer_ring_mass,
+            support_stiffness: parameters.support_stiffness,
+            support_damping: parameters.support_damping,
+            wheel_rail_constant: derived.wheel_rail_constant,
+            static_load_two_thirds: elementary::pow(derived.static_wheel_load, 2.0 / 3.0),
+            traction: parameters.traction_enabled,
+            defects: Defects {
+                outer: (parameters.outer_race_defect_width > 0.0).then_some((
+                    derived.outer_race_defect,
+                    parameters.outer_race_defect_position,
+                )),
+                inner: (parameters.inner_race_defect_width > 0.0).then_some((
+                    derived.inner_race_defect,
+                    parameters.inner_race_defect_position,
+                )),
+                roller: (parameters.roller_defect_width > 0.0).then_some((
+                    parameters.roller_defect_roller - 1,
+                    derived.roller_defect_outer,
+                    derived.roller_defect_inner,
+                )),
+            },
+        }
+    }
+
+    /// Kinematic (pure-rolling) orbital speed θ̇ = ω_i R_i / (2 r_m) and absolute roller spin
+    /// ω_b = −r_m θ̇ / r_b (docs/model.md §3).
+    pub fn kinematic_speeds(&self, shaft_speed: f64) -> (f64, f64) {
+        let orbital = shaft_speed * self.inner_radius / (2.0 * self.pitch_radius);
+        (orbital, -self.pitch_radius * orbital / self.roller_radius)
+    }
+
+    /// The bracket P0^(2/3) + (TI − (z_r − z_ref))/G of Eq. 13 [N^(2/3)]; contact when > 0.
+    #[inline]
+    pub fn wheel_rail_bracket(&self, irregularity: f64, inner_z: f64, reference_z: f64) -> f64 {
+        self.static_load_two_thirds
+            + (irregularity - (inner_z - reference_z)) / self.wheel_rail_constant
+    }
+
+    /// Track irregularity TI under the wheel [m] at distance `distance` (docs/model.md §7).
+    #[inline]
+    pub fn track_irregularity(&self, inputs: &Inputs, distance: f64) -> f64 {
+        match (self.track_source, &self.track) {
+            (TrackSource::External, _) => inputs.track_irregularity,
+            (_, Some(profile)) => profile.at(distance),
+            _ => 0.0,
+        }
+    }
+
+    /// Rate dTI/dt = V dz/dx of a generated track under the wheel [m/s]; 0 otherwise (an
+    /// external profile's rate comes from the master: `Inputs::track_irregularity_slopes`).
+    pub fn track_rate(&self, inputs: &Inputs, distance: f64) -> f64 {
+        match (self.track_source, &self.track) {
+            (TrackSource::External, _) | (_, None) => 0.0,
+            (_, Some(profile)) => inputs.shaft_speed * self.wheel_radius * profile.slope(distance),
+        }
+    }
+
+    /// Wheel–rail force P [N] and the Eq. 13 bracket (in external mode, the input force and
+    /// that force^(2/3), so that "bracket ≤ 0" means contact lost in both modes).
+    #[inline(always)]
+    pub fn wheel_rail(&self, inputs: &Inputs, y: &[f64], reference_z: f64) -> (f64, f64) {
+        match self.wheel_rail_mode {
+            WheelRailMode::Hertz => {
+                let ti = self.track_irregularity(inputs, y[DISTANCE]);
+                let bracket = self.wheel_rail_bracket(ti, y[INNER_Z], reference_z);
+                (wheel_rail_force(bracket), bracket)
+            }
+            WheelRailMode::External => (
+                inputs.wheel_rail_force,
+                elementary::pow(inputs.wheel_rail_force, 2.0 / 3.0),
+            ),
+        }
+    }
+}
+
+/// Wheel–rail force P = bracket^(3/2) for a positive bracket, else 0 (Eq. 13).
+#[inline]
+pub(super) fn wheel_rail_force(bracket: f64) -> f64 {
+    if bracket > 0.0 {
+        bracket * bracket.sqrt()
+    } else {
+        0.0
+    }
+}

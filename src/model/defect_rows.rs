@@ -1,0 +1,165 @@
+//! What the defects do to every roller's contacts ([`DefectRows`], Eqs. 14–24): the angles
+//! into each defect's zone and the profile's reduction, rate and slopes for the rollers inside.
+
+use super::constants::Constants;
+use super::defects::{DefectShape, inner_race_angle, outer_race_angle, roller_angles};
+use super::parameters::MAX_ROLLERS;
+
+/// What the defects do to one contact of every roller (Eqs. 14–24), one row per quantity: the
+/// deflection reduction δ_d [m], its rate dδ_d/dt [m/s], and its slopes with respect to the
+/// roller's azimuth θ, the inner ring's rotation θ_i and the roller's spin φ [m/rad].
+///
+/// The slopes make the defects energy-consistent (a departure from the paper): the contact force
+/// is the gradient of the contact potential U(δ_geometric − δ_d), so besides the normal force a
+/// defect gives the roller a tangential force N (∂δ_d/∂θ)/d along the contact tangent (d the
+/// distance between the centres), a spin moment N ∂δ_d/∂φ, and the inner ring a torque
+/// N ∂δ_d/∂θ_i, each with its reaction on the body of the other side. The paper applies only the
+/// reduced normal force, so a pit does work on the bearing: little force while a roller enters
+/// it, a large one at the exit (+33 W for Table 1's outer-race defect at 1590 rpm, more than
+/// the shaft's drive).
+#[derive(Debug, Clone)]
+pub(super) struct DefectRows {
+    pub reduction: [f64; MAX_ROLLERS],
+    pub rate: [f64; MAX_ROLLERS],
+    pub slope_azimuth: [f64; MAX_ROLLERS],
+    pub slope_ring: [f64; MAX_ROLLERS],
+    pub slope_spin: [f64; MAX_ROLLERS],
+    /// The rollers whose terms the last evaluation set (the others are zero), so that the next
+    /// one clears just those: a roller is inside a defect's zone for a few percent of a turn.
+    touched: [usize; 2 * MAX_ROLLERS],
+    touched_count: usize,
+}
+
+impl DefectRows {
+    pub fn new() -> Self {
+        let z = [0.0; MAX_ROLLERS];
+        DefectRows {
+            reduction: z,
+            rate: z,
+            slope_azimuth: z,
+            slope_ring: z,
+            slope_spin: z,
+            touched: [0; 2 * MAX_ROLLERS],
+            touched_count: 0,
+        }
+    }
+
+    /// Every term zero again.
+    #[inline(always)]
+    fn clear(&mut self) {
+        for &j in &self.touched[..self.touched_count] {
+            self.reduction[j] = 0.0;
+            self.rate[j] = 0.0;
+            self.slope_azimuth[j] = 0.0;
+            self.slope_ring[j] = 0.0;
+            self.slope_spin[j] = 0.0;
+        }
+        self.touched_count = 0;
+    }
+
+    /// Adds a defect's profile (δ_d, dδ_d/dφ) at roller j with the angle's rate and the
+    /// angle's sensitivities to θ, θ_i and φ (±1 or 0).
+    #[inline(always)]
+    fn add(
+        &mut self,
+        j: usize,
+        (d, slope): (f64, f64),
+        rate: f64,
+        [azimuth, ring, spin]: [f64; 3],
+    ) {
+        self.reduction[j] += d;
+        self.rate[j] += slope * rate;
+        self.slope_azimuth[j] += azimuth * slope;
+        self.slope_ring[j] += ring * slope;
+        self.slope_spin[j] += spin * slope;
+        self.touched[self.touched_count] = j;
+        self.touched_count += 1;
+    }
+}
+
+/// The angle into a race defect's zone, `angle_of(θ_j)`, of every roller, in a loop that
+/// vectorizes, and how many of them lie inside the zone of `shape`: mostly none, and then the
+/// caller skips its scan of the rollers (N compares and branches, one by one).
+#[inline(always)]
+fn race_angles(
+    azimuth: &[f64],
+    angle: &mut [f64],
+    shape: &DefectShape,
+    angle_of: impl Fn(f64) -> f64,
+) -> usize {
+    let angle = &mut angle[..azimuth.len()];
+    let mut inside = 0;
+    for (a, &theta) in angle.iter_mut().zip(azimuth) {
+        *a = angle_of(theta);
+        inside += usize::from(shape.contains(*a));
+    }
+    inside
+}
+
+/// Pass 3 of [`derivatives`](super::derivatives::derivatives), and the defects' part of
+/// [`Model::energy`](super::api::Model::energy): what the defects do to every roller's contacts,
+/// for rollers 0..N. At the outer contact: an outer-race defect (angle θ − φ0) and a roller defect
+/// (angle η = φ − θ); at the inner contact: an inner-race defect (angle θ − θ_i − φ0, Eqs. 14–18)
+/// and a roller defect (angle η + π, Eqs. 19–24). The angle of the inner contact is taken as θ, the
+/// azimuth about the outer-ring centre (the rings are micrometres apart; the error in the defect's
+/// position is ≈ 1e-4 of its extent). The angles into a race defect's zone are computed for all
+/// rollers in a loop that vectorizes; only the roller or two inside the zone evaluate the profile.
+#[inline(always)]
+pub(super) fn defect_rows(
+    c: &Constants,
+    (ring_angle, omega_i): (f64, f64),
+    [azimuth, orbital_rate, spin, spin_rate]: [&[f64]; 4],
+    [inner, outer]: [&mut DefectRows; 2],
+    angle: &mut [f64; MAX_ROLLERS],
+) {
+    let n = azimuth.len();
+    inner.clear();
+    outer.clear();
+    if let Some((shape, position)) = c.defects.outer {
+        let inside = race_angles(azimuth, angle, &shape, |theta| {
+            outer_race_angle(theta, position)
+        });
+        if inside > 0 {
+            for j in 0..n {
+                if shape.contains(angle[j]) {
+                    outer.add(j, shape.profile(angle[j]), orbital_rate[j], [1.0, 0.0, 0.0]);
+                }
+            }
+        }
+    }
+    if let Some((shape, position)) = c.defects.inner {
+        let inside = race_angles(azimuth, angle, &shape, |theta| {
+            inner_race_angle(theta, ring_angle, position)
+        });
+        if inside > 0 {
+            for j in 0..n {
+                if shape.contains(angle[j]) {
+                    let rate = orbital_rate[j] - omega_i;
+                    inner.add(j, shape.profile(angle[j]), rate, [1.0, -1.0, 0.0]);
+                }
+            }
+        }
+    }
+    if let Some((j, outer_shape, inner_shape)) = c.defects.roller {
+        let (outer_angle, inner_angle) = roller_angles(spin[j], azimuth[j]);
+        let relative_spin = spin_rate[j] - orbital_rate[j];
+        // Outside its zone the profile is (0, 0), and adding it (times a finite spin rate)
+        // would leave the rows as they are.
+        if outer_shape.contains(outer_angle) {
+            outer.add(
+                j,
+                outer_shape.profile(outer_angle),
+                relative_spin,
+                [-1.0, 0.0, 1.0],
+            );
+        }
+        if inner_shape.contains(inner_angle) {
+            inner.add(
+                j,
+                inner_shape.profile(inner_angle),
+                relative_spin,
+                [-1.0, 0.0, 1.0],
+            );
+        }
+    }
+}

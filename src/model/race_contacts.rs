@@ -1,0 +1,544 @@
+//! The race contacts of all rollers (pass 4 of the right-hand side): the geometry of both
+//! contacts of every roller, the contact laws of all 2N contacts in chunks of [`LANES`], the
+//! forces and moments on the rollers and the ring sums in a fixed order.
+
+use super::constants::Constants;
+use super::contact::ContactDamping;
+use super::defect_rows::DefectRows;
+use super::parameters::MAX_ROLLERS;
+
+/// Width of the chunks in which the race-contact pass evaluates the contact laws: eight
+/// doubles, one AVX-512 register, two AVX2 and four SSE2 registers. The chunk is a
+/// fixed-length loop that the compiler turns into vector instructions of whatever width the
+/// instruction set has; every lane does the same operations in the same order, so the result
+/// does not depend on the width (`crate::dispatch_unsafe`).
+pub(super) const LANES: usize = 8;
+/// Room for the race contacts of all rollers (inner and outer), padded to whole chunks.
+const CONTACTS: usize = 2 * MAX_ROLLERS + LANES;
+const _: () = assert!(
+    MAX_ROLLERS.is_multiple_of(LANES),
+    "the per-roller arrays hold whole chunks"
+);
+const _: () = assert!(
+    CONTACTS / LANES <= u32::BITS as usize,
+    "race_contact_laws keeps one bit per chunk in a u32"
+);
+
+/// The race contacts of one evaluation (pass 4 of
+/// [`derivatives`](super::derivatives::derivatives)), per contact: the outer contact of roller j at
+/// index j, the inner one at N + j, so that the 2N contacts fill whole chunks but the last. Outer
+/// first: every outer contact carries load (the rollers' weight and centrifugal force press them
+/// outwards), while the inner contacts outside the load zone do not, and the last chunk, which
+/// holds inner contacts only (N + 15, N + 16 for 17 rollers), is then skipped whenever those lack
+/// contact (with the outer contacts last, the last chunk would hold loaded outer contacts and never
+/// be skipped).
+#[derive(Debug, Clone)]
+pub(super) struct ContactRows {
+    /// (δ, δ̇, v_s) in, (N, F_t, dissipated power) out.
+    input: [[f64; CONTACTS]; 3],
+    pub output: [[f64; CONTACTS]; 3],
+    /// Unit normal of the inner contact (from the inner-ring centre to the roller's) and the
+    /// inverse distance of the centres.
+    inner_nx: [f64; MAX_ROLLERS],
+    inner_nz: [f64; MAX_ROLLERS],
+    inner_inverse: [f64; MAX_ROLLERS],
+    /// Per roller j, for the ring sums: its forces on the inner and the outer ring, its torque
+    /// on the inner ring and the power its two contacts dissipate. Zero past N (never
+    /// written), so that the sums can run over whole chunks.
+    ring_terms: [[f64; MAX_ROLLERS]; 6],
+}
+
+impl ContactRows {
+    pub fn new() -> Self {
+        let z = [0.0; MAX_ROLLERS];
+        ContactRows {
+            input: [[0.0; CONTACTS]; 3],
+            output: [[0.0; CONTACTS]; 3],
+            inner_nx: z,
+            inner_nz: z,
+            inner_inverse: z,
+            ring_terms: [z; 6],
+        }
+    }
+}
+
+/// Σ_j row[j] over whole chunks in a fixed order, the same on every instruction set: lane l
+/// sums rows l, l + 8, l + 16, …; then the eight lane sums pairwise. The rows past N are zero.
+#[inline(always)]
+fn chunked_sum(row: &[f64; MAX_ROLLERS], n: usize) -> f64 {
+    let mut lanes = [0.0; LANES];
+    for k in 0..n.div_ceil(LANES) {
+        let chunk = chunk(row, k * LANES);
+        for l in 0..LANES {
+            lanes[l] += chunk[l];
+        }
+    }
+    let [a, b, c, d, e, f, g, h] = lanes;
+    ((a + b) + (c + d)) + ((e + f) + (g + h))
+}
+
+/// Normal load, traction force (along the contact tangent, on the roller) and dissipated power
+/// (damping and traction slip) of damped race contacts with deflections `deflection`, rates
+/// `rate` and slips `slip` (Eqs. 2, 4–6) [N, N, W], one contact per index. The damping law and
+/// whether there is traction are compile-time choices (`RATIO`, `TRACTION`), taken once per
+/// evaluation outside the loop; the body has no branch, and the loop's length is known only at
+/// run time, so the compiler's loop vectorizer turns it into vector code of the instruction
+/// set's full width. (A loop of a constant eight lanes is unrolled first and then left to the
+/// straight-line vectorizer, which packed it for AVX2 and not for AVX-512.) Every index does
+/// the same operations in the same order, so the width does not change a bit.
+#[inline(always)]
+fn race_contact_run<const RATIO: bool, const TRACTION: bool>(
+    c: &Constants,
+    [deflection, rate, slip]: [&[f64]; 3],
+    [load, traction, power]: [&mut [f64]; 3],
+) {
+    let n = deflection.len();
+    let (rate, slip) = (&rate[..n], &slip[..n]);
+    let (load, traction, power) = (&mut load[..n], &mut traction[..n], &mut power[..n]);
+    for l in 0..n {
+        let (normal, damping_power) =
+            c.contact
+                .damped_normal_force_of::<RATIO>(deflection[l], rate[l], c.contact_mass);
+        let ft = if TRACTION {
+            c.contact.traction_coefficient(slip[l]) * normal
+        } else {
+            0.0
+        };
+        load[l] = normal;
+        traction[l] = ft;
+        // The traction acts along the slip: its power κ N v_s ≥ 0 is lost.
+        power[l] = damping_power + ft * slip[l];
+    }
+}
+
+/// The contact laws of the first `count` contacts of `input` into `output`, in chunks of
+/// [`LANES`] (the lanes past `count` are computed from whatever they hold, and ignored). A chunk
+/// of contacts that all lack contact (the inner contacts outside the load zone) has no load,
+/// traction or power: the laws give exactly these zeros for δ ≤ 0, so it is zero-filled; each
+/// maximal run of consecutive chunks with contact is evaluated by one [`race_contact_run`].
+#[inline(always)]
+fn race_contact_laws<const RATIO: bool, const TRACTION: bool>(
+    c: &Constants,
+    count: usize,
+    input: &[[f64; CONTACTS]; 3],
+    output: &mut [[f64; CONTACTS]; 3],
+) {
+    let [d, r, s] = input;
+    let [load, traction, power] = output;
+    // Bit k: chunk k has a contact (branch-free over its lanes).
+    let mut touching = 0u32;
+    for k in 0..count.div_ceil(LANES) {
+        let mut any = false;
+        for &dl in chunk(d, k * LANES) {
+            any |= dl > 0.0;
+        }
+        touching |= u32::from(any) << k;
+    }
+    let mut k = 0;
+    while k < count.div_ceil(LANES) {
+        if touching & (1 << k) == 0 {
+            for row in [&mut *load, &mut *traction, &mut *power] {
+                *chunk_mut(row, k * LANES) = [0.0; LANES];
+            }
+            k += 1;
+            continue;
+        }
+        // The run of touching chunks from k: as many as there are one bits from bit k on.
+        let end = k + (!(touching >> k)).trailing_zeros() as usize;
+        let run = k * LANES..end * LANES;
+        race_contact_run::<RATIO, TRACTION>(
+            c,
+            [&d[run.clone()], &r[run.clone()], &s[run.clone()]],
+            [
+                &mut load[run.clone()],
+                &mut traction[run.clone()],
+                &mut power[run],
+            ],
+        );
+        k = end;
+    }
+}
+
+/// The [`LANES`] values of `row` from `at`.
+#[inline(always)]
+fn chunk(row: &[f64], at: usize) -> &[f64; LANES] {
+    row[at..at + LANES]
+        .try_into()
+        .expect("a chunk has LANES values")
+}
+
+#[inline(always)]
+fn chunk_mut(row: &mut [f64], at: usize) -> &mut [f64; LANES] {
+    (&mut row[at..at + LANES])
+        .try_into()
+        .expect("a chunk has LANES values")
+}
+
+/// Position and velocity (y, z, ẏ, ż) of the inner-ring centre relative to the outer-ring
+/// centre, and the inner race surface speed.
+pub(super) struct RingKinematics {
+    pub inner: [f64; 4],
+    pub inner_surface_speed: f64,
+}
+
+/// Forces of all rollers on the rings, summed lane by lane in a fixed order, the torque about +X on the
+/// inner ring [N, N·m], and the power the race contacts dissipate [W].
+pub(super) struct RingLoads {
+    pub inner: [f64; 2],
+    pub outer: [f64; 2],
+    pub inner_torque: f64,
+    pub dissipated: f64,
+}
+
+/// Step 1 of [`race_contacts`] for rollers 0..N, on slices the compiler knows to be disjoint
+/// (each its own argument), so that the loop vectorizes without run-time overlap checks.
+/// `DEFECTS`: whether the model has defects; without, the defect rows (all zero) are not read.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn contact_geometry<const DEFECTS: bool>(
+    (rings, rb, ri, ro): (&RingKinematics, f64, f64, f64),
+    px: &[f64],
+    pz: &[f64],
+    vx: &[f64],
+    vz: &[f64],
+    spin_rate: &[f64],
+    radius: &[f64],
+    radial_rate: &[f64],
+    orbital_rate: &[f64],
+    inner_reduction: &[f64],
+    inner_rate: &[f64],
+    outer_reduction: &[f64],
+    outer_rate: &[f64],
+    deflection: &mut [f64],
+    rate: &mut [f64],
+    slip: &mut [f64],
+    outer_deflection: &mut [f64],
+    outer_rate_out: &mut [f64],
+    outer_slip: &mut [f64],
+    nx_out: &mut [f64],
+    nz_out: &mut [f64],
+    inverse_out: &mut [f64],
+) {
+    let [yr, zr, vyr, vzr] = rings.inner;
+    let n = px.len();
+    for j in 0..n {
+        let (dx, dz) = (px[j] - yr, pz[j] - zr);
+        let squared = dx * dx + dz * dz;
+        // 1/dist as √q · (1/q): the root and the division run side by side, not one after the
+        // other (within 1.5 ulp of 1/dist, for the normal; δ uses the root itself).
+        let (dist, inverse_squared) = (squared.sqrt(), 1.0 / squared);
+        let inverse = dist * inverse_squared;
+        let (nx, nz) = (dx * inverse, dz * inverse);
+        let (rvx, rvz) = (vyr - vx[j], vzr - vz[j]);
+        // x − 0 is x, so the rows without defects give the same bits as the rows of zeros.
+        deflection[j] = if DEFECTS {
+            ri + rb - dist - inner_reduction[j]
+        } else {
+            ri + rb - dist
+        };
+        // δ̇_i = −n·(ṗ − ċ_r) − dδ_d/dt; v_s = t·(ċ_r − ṗ) + ω_i R_i + ω_b r_b, t = (−n_z, n_y)
+        rate[j] = if DEFECTS {
+            nx * rvx + nz * rvz - inner_rate[j]
+        } else {
+            nx * rvx + nz * rvz
+        };
+        slip[j] = -nz * rvx + nx * rvz + rings.inner_surface_speed + spin_rate[j] * rb;
+        nx_out[j] = nx;
+        nz_out[j] = nz;
+        if DEFECTS {
+            // Read only by the defects' slope terms.
+            inverse_out[j] = inverse;
+        }
+        outer_deflection[j] = if DEFECTS {
+            radius[j] + rb - ro - outer_reduction[j]
+        } else {
+            radius[j] + rb - ro
+        };
+        outer_rate_out[j] = if DEFECTS {
+            radial_rate[j] - outer_rate[j]
+        } else {
+            radial_rate[j]
+        };
+        outer_slip[j] = -(radius[j] * orbital_rate[j]) - spin_rate[j] * rb;
+    }
+}
+
+/// Step 3 of [`race_contacts`] for rollers 0..N (each slice its own argument, as in
+/// [`contact_geometry`]). Without `DEFECTS` the defects' slope terms (zero) are left out; the
+/// results differ from adding the zeros at most in the sign of a zero.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn contact_forces<const DEFECTS: bool>(
+    (rb, ri): (f64, f64),
+    load: &[f64],
+    ft: &[f64],
+    power: &[f64],
+    outer_load: &[f64],
+    outer_ft: &[f64],
+    outer_power: &[f64],
+    nx: &[f64],
+    nz: &[f64],
+    inverse: &[f64],
+    sin: &[f64],
+    cos: &[f64],
+    inverse_radius: &[f64],
+    inner_slope: &[f64],
+    inner_ring_slope: &[f64],
+    inner_spin_slope: &[f64],
+    outer_slope: &[f64],
+    outer_spin_slope: &[f64],
+    fy: &mut [f64],
+    fz: &mut [f64],
+    moment: &mut [f64],
+    inner_fy: &mut [f64],
+    inner_fz: &mut [f64],
+    outer_fy: &mut [f64],
+    outer_fz: &mut [f64],
+    inner_torque: &mut [f64],
+    dissipated: &mut [f64],
+) {
+    let n = load.len();
+    for j in 0..n {
+        // Inner contact: N along +n on the roller, the traction and the tangential force of
+        // a defect's slope (energy-consistent defects) along t = (−n_z, n_y).
+        let (load_i, ft_i) = (load[j], ft[j]);
+        let tangential = if DEFECTS {
+            ft_i + load_i * inner_slope[j] * inverse[j]
+        } else {
+            ft_i
+        };
+        let fy_i = load_i * nx[j] - tangential * nz[j];
+        let fz_i = load_i * nz[j] + tangential * nx[j];
+        // Outer contact: N along −e_r, the tangential force along e_θ.
+        let (load_o, ft_o) = (outer_load[j], outer_ft[j]);
+        let tangential = if DEFECTS {
+            ft_o + load_o * outer_slope[j] * inverse_radius[j]
+        } else {
+            ft_o
+        };
+        let fy_o = -load_o * cos[j] - tangential * sin[j];
+        let fz_o = -load_o * sin[j] + tangential * cos[j];
+        fy[j] = fy_i + fy_o;
+        fz[j] = fz_i + fz_o;
+        moment[j] = if DEFECTS {
+            -(rb * ft_i) + rb * ft_o + load_i * inner_spin_slope[j] + load_o * outer_spin_slope[j]
+        } else {
+            -(rb * ft_i) + rb * ft_o
+        };
+        // The rings get the opposite forces.
+        inner_fy[j] = -fy_i;
+        inner_fz[j] = -fz_i;
+        outer_fy[j] = -fy_o;
+        outer_fz[j] = -fz_o;
+        inner_torque[j] = if DEFECTS {
+            load_i * inner_ring_slope[j] - ri * ft_i
+        } else {
+            -(ri * ft_i)
+        };
+        dissipated[j] = power[j] + outer_power[j];
+    }
+}
+
+/// The rollers' kinematics a race-contact pass reads: polar state (r, ṙ, θ̇, ω_b), e_r =
+/// (cos θ, sin θ), 1/r, and centres and velocities relative to the outer ring.
+pub(super) struct RollerRows<'a> {
+    pub radius: &'a [f64],
+    pub radial_rate: &'a [f64],
+    pub orbital_rate: &'a [f64],
+    pub spin_rate: &'a [f64],
+    pub sin: &'a [f64],
+    pub cos: &'a [f64],
+    pub inverse_radius: &'a [f64],
+    pub px: &'a [f64],
+    pub pz: &'a [f64],
+    pub vx: &'a [f64],
+    pub vz: &'a [f64],
+}
+
+/// `f::<true>(args)` if `defects`, else `f::<false>(args)`: the call of a pass with a
+/// compile-time choice of whether the model has defects, written once.
+macro_rules! with_defects {
+    ($defects:expr, $f:ident($($arg:expr),* $(,)?)) => {
+        if $defects { $f::<true>($($arg),*) } else { $f::<false>($($arg),*) }
+    };
+}
+
+/// The race contacts of all rollers (pass 4 of [`derivatives`](super::derivatives::derivatives)):
+/// loads, the forces and moment on each roller, and the loads on the rings. Positions and
+/// velocities are relative to the outer-ring centre (the roller frame of docs/model.md §8), so the
+/// outer race is centred at the origin and at rest, and `rings.inner` is c_r − c_o and ċ_r − ċ_o.
+///
+/// In four steps, none of which branches per contact:
+/// 1. geometry of both contacts of every roller (a loop over rollers that vectorizes): the
+///    inner contact from the distance of the centres; the outer one in the frame's own polar
+///    coordinates, δ_o = r + r_b − R_o − δ_d, δ̇_o = ṙ − δ̇_d, v_s = −r θ̇ − ω_b r_b (the
+///    outer-ring centre is the frame's origin, so n = e_r and ṗ·e_r = ṙ, ṗ·e_θ = r θ̇ exactly);
+/// 2. the contact laws of all 2N contacts in chunks of [`LANES`] (δ^(10/9), damping, traction
+///    and its exponential: most of the cost); an unloaded contact gives zeros. Gathering the
+///    loaded ones first cost more than it saved (about 25 of the 34 contacts of Table 1's
+///    bearing carry load);
+/// 3. the forces and moments of every roller (vectorizes);
+/// 4. the ring sums, lane by lane in a fixed order ([`chunked_sum`]).
+///
+/// Steps 1 and 3 come in two copies, with and without the defect rows (`defects`: whether the
+/// model has any), so that a healthy bearing does not read and add rows of zeros.
+#[inline(always)]
+pub(super) fn race_contacts(
+    c: &Constants,
+    rings: &RingKinematics,
+    rollers: &RollerRows,
+    (defects, [inner_defect, outer_defect]): (bool, [&DefectRows; 2]),
+    work: &mut ContactRows,
+    [fy, fz, moment]: [&mut [f64]; 3],
+) -> RingLoads {
+    let n = rollers.px.len();
+    let (rb, ri, ro) = (c.roller_radius, c.inner_radius, c.outer_radius);
+    let w = work;
+
+    // 1. Geometry.
+    {
+        let (px, pz) = (&rollers.px[..n], &rollers.pz[..n]);
+        let (vx, vz) = (&rollers.vx[..n], &rollers.vz[..n]);
+        let spin_rate = &rollers.spin_rate[..n];
+        let (radius, radial_rate) = (&rollers.radius[..n], &rollers.radial_rate[..n]);
+        let orbital_rate = &rollers.orbital_rate[..n];
+        let (inner_reduction, inner_rate) = (&inner_defect.reduction[..n], &inner_defect.rate[..n]);
+        let (outer_reduction, outer_rate) = (&outer_defect.reduction[..n], &outer_defect.rate[..n]);
+        let [deflection, rate, slip] = &mut w.input;
+        let (outer_deflection, deflection) = deflection[..2 * n].split_at_mut(n);
+        let (outer_rate_out, rate) = rate[..2 * n].split_at_mut(n);
+        let (outer_slip, slip) = slip[..2 * n].split_at_mut(n);
+        let (nx_out, nz_out, inverse_out) = (
+            &mut w.inner_nx[..n],
+            &mut w.inner_nz[..n],
+            &mut w.inner_inverse[..n],
+        );
+        with_defects!(
+            defects,
+            contact_geometry(
+                (rings, rb, ri, ro),
+                px,
+                pz,
+                vx,
+                vz,
+                spin_rate,
+                radius,
+                radial_rate,
+                orbital_rate,
+                inner_reduction,
+                inner_rate,
+                outer_reduction,
+                outer_rate,
+                deflection,
+                rate,
+                slip,
+                outer_deflection,
+                outer_rate_out,
+                outer_slip,
+                nx_out,
+                nz_out,
+                inverse_out,
+            )
+        );
+    }
+
+    // 2. The contact laws of all 2N contacts.
+    let count = 2 * n;
+    match (c.contact.damping, c.traction) {
+        (ContactDamping::Constant(_), true) => {
+            race_contact_laws::<false, true>(c, count, &w.input, &mut w.output)
+        }
+        (ContactDamping::Constant(_), false) => {
+            race_contact_laws::<false, false>(c, count, &w.input, &mut w.output)
+        }
+        (ContactDamping::Ratio(_), true) => {
+            race_contact_laws::<true, true>(c, count, &w.input, &mut w.output)
+        }
+        (ContactDamping::Ratio(_), false) => {
+            race_contact_laws::<true, false>(c, count, &w.input, &mut w.output)
+        }
+    }
+
+    // 3. The forces and moments.
+    {
+        let [load, ft, power] = &w.output;
+        let (outer_load, load) = load[..2 * n].split_at(n);
+        let (outer_ft, ft) = ft[..2 * n].split_at(n);
+        let (outer_power, power) = power[..2 * n].split_at(n);
+        let (nx, nz, inverse) = (&w.inner_nx[..n], &w.inner_nz[..n], &w.inner_inverse[..n]);
+        let (sin, cos, inverse_radius) = (
+            &rollers.sin[..n],
+            &rollers.cos[..n],
+            &rollers.inverse_radius[..n],
+        );
+        let [
+            inner_fy,
+            inner_fz,
+            outer_fy,
+            outer_fz,
+            inner_torque,
+            dissipated,
+        ] = &mut w.ring_terms;
+        let (inner_fy, inner_fz) = (&mut inner_fy[..n], &mut inner_fz[..n]);
+        let (outer_fy, outer_fz) = (&mut outer_fy[..n], &mut outer_fz[..n]);
+        let (inner_torque, dissipated) = (&mut inner_torque[..n], &mut dissipated[..n]);
+        let (fy, fz, moment) = (&mut fy[..n], &mut fz[..n], &mut moment[..n]);
+        let (inner_slope, inner_ring_slope, inner_spin_slope) = (
+            &inner_defect.slope_azimuth[..n],
+            &inner_defect.slope_ring[..n],
+            &inner_defect.slope_spin[..n],
+        );
+        let (outer_slope, outer_spin_slope) = (
+            &outer_defect.slope_azimuth[..n],
+            &outer_defect.slope_spin[..n],
+        );
+        with_defects!(
+            defects,
+            contact_forces(
+                (rb, ri),
+                load,
+                ft,
+                power,
+                outer_load,
+                outer_ft,
+                outer_power,
+                nx,
+                nz,
+                inverse,
+                sin,
+                cos,
+                inverse_radius,
+                inner_slope,
+                inner_ring_slope,
+                inner_spin_slope,
+                outer_slope,
+                outer_spin_slope,
+                fy,
+                fz,
+                moment,
+                inner_fy,
+                inner_fz,
+                outer_fy,
+                outer_fz,
+                inner_torque,
+                dissipated,
+            )
+        );
+    }
+
+    // 4. The rings.
+    let [
+        inner_fy,
+        inner_fz,
+        outer_fy,
+        outer_fz,
+        inner_torque,
+        dissipated,
+    ] = &w.ring_terms;
+    RingLoads {
+        inner: [chunked_sum(inner_fy, n), chunked_sum(inner_fz, n)],
+        outer: [chunked_sum(outer_fy, n), chunked_sum(outer_fz, n)],
+        inner_torque: chunked_sum(inner_torque, n),
+        dissipated: chunked_sum(dissipated, n),
+    }
+}
