@@ -10,12 +10,13 @@ use super::derivatives::{Probe, Scratch, SubstepRhs, derivatives};
 use super::error::ModelError;
 use super::frequencies::Frequencies;
 use super::input_trajectory::InputDerivatives;
+use super::inputs::Inputs;
 use super::integrator::{Rk4Workspace, rk4_step};
 use super::layout::{
     DISTANCE, INNER_VY, INNER_VZ, INNER_Y, INNER_Z, OUTER_VY, OUTER_VZ, OUTER_Y, OUTER_Z,
     RING_STATES,
 };
-use super::parameters::{Derived, Inputs, MAX_ROLLERS, Parameters};
+use super::parameters::{Derived, MAX_ROLLERS, Parameters};
 use super::sensor::{SENSOR_STATES, SensorChain};
 
 /// Motion of a ring centre in (y, z): displacement [m], velocity [m/s], acceleration [m/s²].

@@ -13,12 +13,13 @@ use super::constants::Constants;
 use super::defect_rows::{DefectRows, defect_rows};
 use super::defects::Defects;
 use super::elementary;
+use super::inputs::Inputs;
 use super::integrator::{RightHandSide, StageTime};
 use super::layout::{
     DISTANCE, INNER_ANGLE, INNER_VY, INNER_VZ, INNER_Y, INNER_Z, OUTER_VY, OUTER_VZ, OUTER_Y,
     OUTER_Z, RING_STATES,
 };
-use super::parameters::{GRAVITY, Inputs, MAX_ROLLERS};
+use super::parameters::{GRAVITY, MAX_ROLLERS};
 use super::race_contacts::{ContactRows, RingKinematics, RollerRows, race_contacts};
 use super::roller_passes::{roller_centres, roller_equations, roller_pair};
 use super::sensor::SENSOR_STATES;

@@ -30,94 +30,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::parameters::{
-    Inputs, MAX_CAR_BODY_LOAD, MAX_FRAME_DISPLACEMENT, MAX_FRAME_VELOCITY, MAX_SHAFT_SPEED,
-    MAX_TRACK_IRREGULARITY, MAX_TRACK_IRREGULARITY_RATE, MAX_WHEEL_RAIL_FORCE,
-};
-
-/// Number of continuous inputs.
-pub const INPUT_COUNT: usize = 9;
-
-/// The continuous inputs, in the order of [`Inputs::to_array`] (`input as usize` is the
-/// position). The FMI layer maps each to its FMI variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Input {
-    ShaftSpeed,
-    CarBodyLoad,
-    FrameDisplacementY,
-    FrameDisplacementZ,
-    FrameVelocityY,
-    FrameVelocityZ,
-    TrackIrregularity,
-    TrackIrregularityRate,
-    WheelRailForce,
-}
-
-impl Input {
-    /// Every input, in array order.
-    pub const ALL: [Input; INPUT_COUNT] = [
-        Input::ShaftSpeed,
-        Input::CarBodyLoad,
-        Input::FrameDisplacementY,
-        Input::FrameDisplacementZ,
-        Input::FrameVelocityY,
-        Input::FrameVelocityZ,
-        Input::TrackIrregularity,
-        Input::TrackIrregularityRate,
-        Input::WheelRailForce,
-    ];
-
-    /// The accepted range [`INPUT_RANGES`] of this input.
-    pub fn range(self) -> (f64, f64) {
-        INPUT_RANGES[self as usize]
-    }
-
-    /// The SI unit of this input.
-    pub fn unit(self) -> &'static str {
-        match self {
-            Input::ShaftSpeed => "rad/s",
-            Input::CarBodyLoad | Input::WheelRailForce => "N",
-            Input::FrameDisplacementY | Input::FrameDisplacementZ | Input::TrackIrregularity => "m",
-            Input::FrameVelocityY | Input::FrameVelocityZ | Input::TrackIrregularityRate => "m/s",
-        }
-    }
-
-    /// What the input is, in words.
-    pub fn describe(self) -> &'static str {
-        match self {
-            Input::ShaftSpeed => "shaft speed",
-            Input::CarBodyLoad => "car-body load",
-            Input::FrameDisplacementY => "frame displacement y",
-            Input::FrameDisplacementZ => "frame displacement z",
-            Input::FrameVelocityY => "frame velocity y",
-            Input::FrameVelocityZ => "frame velocity z",
-            Input::TrackIrregularity => "track irregularity",
-            Input::TrackIrregularityRate => "track irregularity rate",
-            Input::WheelRailForce => "external wheel-rail force",
-        }
-    }
-}
-
-impl std::fmt::Display for Input {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.describe())
-    }
-}
-
-/// Accepted range of each input, in the order of [`Input::ALL`] (the limits [`Inputs::check`]
-/// enforces). The model description declares the same `min` and `max` (a test in
-/// tests/fmi2_api.rs compares them with the generated `INPUT_LIMITS`).
-pub const INPUT_RANGES: [(f64, f64); INPUT_COUNT] = [
-    (-MAX_SHAFT_SPEED, MAX_SHAFT_SPEED),
-    (0.0, MAX_CAR_BODY_LOAD),
-    (-MAX_FRAME_DISPLACEMENT, MAX_FRAME_DISPLACEMENT),
-    (-MAX_FRAME_DISPLACEMENT, MAX_FRAME_DISPLACEMENT),
-    (-MAX_FRAME_VELOCITY, MAX_FRAME_VELOCITY),
-    (-MAX_FRAME_VELOCITY, MAX_FRAME_VELOCITY),
-    (-MAX_TRACK_IRREGULARITY, MAX_TRACK_IRREGULARITY),
-    (-MAX_TRACK_IRREGULARITY_RATE, MAX_TRACK_IRREGULARITY_RATE),
-    (0.0, MAX_WHEEL_RAIL_FORCE),
-];
+use super::inputs::{INPUT_COUNT, INPUT_RANGES, Inputs};
 
 /// For each input, the index of its rate input (whose value is its first derivative), if any.
 const RATE_INPUT: [Option<usize>; INPUT_COUNT] = [
@@ -136,34 +49,6 @@ const RATE_INPUT: [Option<usize>; INPUT_COUNT] = [
 pub const MAX_INPUT_DERIVATIVE_ORDER: i32 = 2;
 
 impl Inputs {
-    /// The inputs as an array in the order of [`Input::ALL`].
-    pub fn to_array(&self) -> [f64; INPUT_COUNT] {
-        [
-            self.shaft_speed,
-            self.car_body_load,
-            self.frame_displacement[0],
-            self.frame_displacement[1],
-            self.frame_velocity[0],
-            self.frame_velocity[1],
-            self.track_irregularity,
-            self.track_irregularity_rate,
-            self.wheel_rail_force,
-        ]
-    }
-
-    /// The inverse of [`Inputs::to_array`].
-    pub fn from_array(a: &[f64; INPUT_COUNT]) -> Inputs {
-        Inputs {
-            shaft_speed: a[0],
-            car_body_load: a[1],
-            frame_displacement: [a[2], a[3]],
-            frame_velocity: [a[4], a[5]],
-            track_irregularity: a[6],
-            track_irregularity_rate: a[7],
-            wheel_rail_force: a[8],
-        }
-    }
-
     /// The inputs at τ [s] after the communication point whose values these are, extrapolated
     /// with `derivatives` and the rate inputs (module documentation).
     pub fn extrapolated(&self, derivatives: &InputDerivatives, tau: f64) -> Inputs {
@@ -252,6 +137,7 @@ impl InputDerivatives {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::inputs::Input;
 
     /// The polynomial of each source, which source wins, and the range clamp.
     #[test]

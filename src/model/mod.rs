@@ -20,8 +20,10 @@ mod fastmath;
 mod fastmath_constants;
 mod frequencies;
 mod input_trajectory;
+mod inputs;
 mod integrator;
 mod layout;
+mod parameter_names;
 mod parameters;
 mod race_contacts;
 mod roller_passes;
@@ -32,12 +34,12 @@ pub use api::{Model, ModelSnapshot, Outputs, RingMotion, RollerState};
 pub use defects::DefectShape;
 pub use error::ModelError;
 pub use frequencies::Frequencies;
-pub use input_trajectory::{
-    INPUT_COUNT, INPUT_RANGES, Input, InputDerivatives, InputHistory, MAX_INPUT_DERIVATIVE_ORDER,
-};
+pub use input_trajectory::{InputDerivatives, InputHistory, MAX_INPUT_DERIVATIVE_ORDER};
+pub use inputs::{INPUT_COUNT, INPUT_RANGES, Input, Inputs};
+pub use parameter_names::Parameter;
 pub use parameters::{
-    ContactDampingModel, Derived, Inputs, MAX_CONTACT_DAMPING_RATIO, MAX_ROLLERS, Parameter,
-    Parameters, WheelRailMode, range_rule,
+    ContactDampingModel, Derived, MAX_CONTACT_DAMPING_RATIO, MAX_ROLLERS, Parameters,
+    WheelRailMode, range_rule,
 };
 pub use sensor::{SENSOR_STATES, SensorChain};
 pub use track::{A_V_HIGH, A_V_LOW, TrackProfile, TrackSource, TrackSpec, german_vertical_psd};

@@ -1,4 +1,5 @@
-//! Parameters (Table 1 of the paper as defaults), inputs, and the quantities derived from them.
+//! Parameters (Table 1 of the paper as defaults) and the quantities derived from them; the
+//! checks of every parameter and input, naming it.
 //!
 //! One unit system inside: SI, radians. Empirical formulas that are stated in mm and N in the
 //! literature (Palmgren, Zhai) convert at this edge, each with a test at a literature point.
@@ -8,7 +9,8 @@ use serde::{Deserialize, Serialize};
 use super::defects::{DefectShape, Race, race_defect, roller_defect};
 use super::elementary::{self, pow};
 use super::error::ModelError;
-use super::input_trajectory::Input;
+use super::inputs::{Input, Inputs};
+use super::parameter_names::Parameter;
 use super::sensor::SensorChain;
 use super::track::{MAX_TRACK_SAMPLES, TrackProfile, TrackSource, TrackSpec};
 
@@ -216,56 +218,6 @@ impl Default for Parameters {
     }
 }
 
-/// Inputs at the current time; inside a communication step they follow their Taylor polynomial
-/// (`input_trajectory.rs`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Inputs {
-    /// Shaft (inner ring) angular speed ω_i about +X [rad/s].
-    pub shaft_speed: f64,
-    /// Car-body load W pressing the housing down [N].
-    pub car_body_load: f64,
-    /// Displacement (y, z) of the frame the support spring is attached to [m] (docs/model.md §5).
-    pub frame_displacement: [f64; 2],
-    /// Velocity (y, z) of that frame [m/s].
-    pub frame_velocity: [f64; 2],
-    /// Track irregularity TI at the wheel [m], used when the track source is external.
-    pub track_irregularity: f64,
-    /// Its rate dTI/dt [m/s], for masters that cannot send input derivatives: the first
-    /// derivative of `track_irregularity` over a step, and the rail's velocity at t = 0.
-    pub track_irregularity_rate: f64,
-    /// Wheel–rail force [N], used when the wheel–rail mode is external.
-    pub wheel_rail_force: f64,
-}
-
-impl Default for Inputs {
-    fn default() -> Self {
-        Inputs {
-            shaft_speed: 1590.0 * std::f64::consts::PI / 30.0,
-            car_body_load: 21_250.0,
-            frame_displacement: [0.0; 2],
-            frame_velocity: [0.0; 2],
-            track_irregularity: 0.0,
-            track_irregularity_rate: 0.0,
-            wheel_rail_force: 0.0,
-        }
-    }
-}
-
-/// Largest accepted |shaft speed| [rad/s] (≈ 14 300 rpm, 2 300 km/h on a 0.43 m wheel).
-pub const MAX_SHAFT_SPEED: f64 = 1500.0;
-/// Largest accepted car-body load [N] (100 t on one axle box).
-pub const MAX_CAR_BODY_LOAD: f64 = 1.0e6;
-/// Largest accepted |frame displacement| [m].
-pub const MAX_FRAME_DISPLACEMENT: f64 = 0.1;
-/// Largest accepted |frame velocity| [m/s].
-pub const MAX_FRAME_VELOCITY: f64 = 10.0;
-/// Largest accepted |track irregularity| [m].
-pub const MAX_TRACK_IRREGULARITY: f64 = 0.1;
-/// Largest accepted |track irregularity rate| [m/s] (a 1 % rail slope at 1000 m/s).
-pub const MAX_TRACK_IRREGULARITY_RATE: f64 = 10.0;
-/// Largest accepted external wheel–rail force [N].
-pub const MAX_WHEEL_RAIL_FORCE: f64 = 1.0e7;
-
 impl Inputs {
     /// Checks one input value against its accepted range ([`Input::range`]); the caller keeps
     /// the previous value on error.
@@ -302,99 +254,6 @@ pub fn range_rule(value: f64, (lo, hi): (f64, f64), unit: &str) -> Option<String
         Some(format!("magnitude must be at most {hi}{unit}"))
     } else {
         Some(format!("must lie in [{lo}, {hi}]{unit}"))
-    }
-}
-
-/// The parameters, one per field of [`Parameters`], as the model names them in its refusals
-/// ([`ModelError::InvalidParameter`]). The FMI layer maps each to its FMI variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Parameter {
-    RollerCount,
-    RollerDiameter,
-    RollerLength,
-    InnerRacewayDiameter,
-    OuterRacewayDiameter,
-    RollerMass,
-    InnerRingMass,
-    OuterRingMass,
-    YoungsModulus,
-    PoissonRatio,
-    ContactDamping,
-    ContactDampingModel,
-    ContactDampingRatio,
-    SupportStiffness,
-    SupportDamping,
-    WheelRadius,
-    SubstepSize,
-    ContactStiffnessOverride,
-    WheelRailConstantOverride,
-    StaticWheelLoadOverride,
-    TractionEnabled,
-    FirstRollerAzimuth,
-    OuterRaceDefectWidth,
-    OuterRaceDefectPosition,
-    InnerRaceDefectWidth,
-    InnerRaceDefectPosition,
-    RollerDefectWidth,
-    RollerDefectRoller,
-    TrackSource,
-    TrackSeed,
-    TrackWavelengthMin,
-    TrackWavelengthMax,
-    TrackLength,
-    WheelRailMode,
-    SensorBandwidth,
-    SensorAntiAliasCutoff,
-}
-
-impl Parameter {
-    /// What the parameter is, in words (with the paper's symbol where it has one).
-    pub fn describe(self) -> &'static str {
-        use Parameter as P;
-        match self {
-            P::RollerCount => "roller count N_b",
-            P::RollerDiameter => "roller diameter d_b",
-            P::RollerLength => "roller length l",
-            P::InnerRacewayDiameter => "inner raceway diameter d_ri",
-            P::OuterRacewayDiameter => "outer raceway diameter d_ro",
-            P::RollerMass => "roller mass m_b",
-            P::InnerRingMass => "inner ring and wheelset mass m_i",
-            P::OuterRingMass => "outer ring and housing mass m_o",
-            P::YoungsModulus => "Young's modulus E",
-            P::PoissonRatio => "Poisson's ratio",
-            P::ContactDamping => "contact damping c_rr",
-            P::ContactDampingModel => "contact damping model",
-            P::ContactDampingRatio => "contact damping ratio",
-            P::SupportStiffness => "support stiffness k_o",
-            P::SupportDamping => "support damping c_o",
-            P::WheelRadius => "wheel radius",
-            P::SubstepSize => "RK4 substep size",
-            P::ContactStiffnessOverride => "contact stiffness override",
-            P::WheelRailConstantOverride => "wheel-rail constant override",
-            P::StaticWheelLoadOverride => "static wheel load override",
-            P::TractionEnabled => "traction switch",
-            P::FirstRollerAzimuth => "first roller's azimuth",
-            P::OuterRaceDefectWidth => "outer-race defect width",
-            P::OuterRaceDefectPosition => "outer-race defect position",
-            P::InnerRaceDefectWidth => "inner-race defect width",
-            P::InnerRaceDefectPosition => "inner-race defect position",
-            P::RollerDefectWidth => "roller defect width",
-            P::RollerDefectRoller => "defective roller's number",
-            P::TrackSource => "track source",
-            P::TrackSeed => "track seed",
-            P::TrackWavelengthMin => "track's shortest wavelength",
-            P::TrackWavelengthMax => "track's longest wavelength",
-            P::TrackLength => "track length",
-            P::WheelRailMode => "wheel-rail mode",
-            P::SensorBandwidth => "accelerometer bandwidth",
-            P::SensorAntiAliasCutoff => "anti-alias filter cut-off",
-        }
-    }
-}
-
-impl std::fmt::Display for Parameter {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.describe())
     }
 }
 
