@@ -371,9 +371,8 @@ impl Model {
             self.reference_z,
             &self.state,
             &mut dy[..c.layout.len()],
-            None,
             &mut Scratch::new(),
-            Some(&mut probe),
+            (None, Some(&mut probe)),
         );
         let y = &self.state;
         let mut azimuth = [0.0; MAX_ROLLERS];
@@ -432,9 +431,8 @@ impl Model {
             self.reference_z,
             &self.state,
             &mut dy,
-            None,
             &mut Scratch::new(),
-            None,
+            (None, None),
         );
         let sensor = c.layout.sensor();
         SensorChain::at_rest(

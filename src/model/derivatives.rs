@@ -21,7 +21,7 @@ use super::layout::{
 };
 use super::parameters::{GRAVITY, MAX_ROLLERS};
 use super::race_contacts::{ContactRows, RingKinematics, RollerRows, race_contacts};
-use super::roller_passes::{roller_centres, roller_equations, roller_pair};
+use super::roller_passes::{RollerLoads, roller_centres, roller_equations, roller_pair};
 use super::sensor::SENSOR_STATES;
 
 /// The right-hand side of one substep: [`derivatives`] at the stage's inputs. A struct with an
@@ -49,9 +49,8 @@ impl RightHandSide for SubstepRhs<'_> {
             self.reference_z,
             y,
             dy,
-            Some(self.azimuths),
             self.scratch,
-            None,
+            (Some(self.azimuths), None),
         )
     }
 }
@@ -165,17 +164,19 @@ impl Scratch {
 /// contact geometry: the results do not depend on where the bearing sits. The work is done in
 /// passes over the rollers, on the arrays of [`Scratch`]; the ring loads are summed in roller
 /// order.
+///
+/// `(azimuths, probe)` is what differs between the evaluations of a step and that of the
+/// outputs: a step's evaluations take sin θ and cos θ from the step's [`AzimuthCache`] and
+/// record nothing; the outputs' evaluation computes them directly and records into a [`Probe`].
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 pub(super) fn derivatives(
     c: &Constants,
     inputs: &Inputs,
     reference_z: f64,
     y: &[f64],
     dy: &mut [f64],
-    azimuths: Option<&AzimuthCache>,
     scratch: &mut Scratch,
-    probe: Option<&mut Probe>,
+    (azimuths, probe): (Option<&AzimuthCache>, Option<&mut Probe>),
 ) {
     let layout = c.layout;
     let n = layout.n;
@@ -236,11 +237,7 @@ pub(super) fn derivatives(
     }
     // Pass 2: roller centres and velocities relative to the outer ring, ṙ e_r + r θ̇ e_θ.
     let pairs_touch = roller_centres(
-        radius,
-        radial_rate,
-        orbital_rate,
-        sin,
-        cos,
+        [radius, radial_rate, orbital_rate, sin, cos],
         c.pair_contact_limit,
         px,
         pz,
@@ -262,25 +259,26 @@ pub(super) fn derivatives(
         );
     }
     // Pass 4: race contacts.
+    let rollers = RollerRows {
+        radius,
+        radial_rate,
+        orbital_rate,
+        spin_rate,
+        sin,
+        cos,
+        inverse_radius,
+        px,
+        pz,
+        vx,
+        vz,
+    };
     let ring = race_contacts(
         c,
         &RingKinematics {
             inner: [yr - yo, zr - zo, vyr - vyo, vzr - vzo],
             inner_surface_speed,
         },
-        &RollerRows {
-            radius,
-            radial_rate,
-            orbital_rate,
-            spin_rate,
-            sin,
-            cos,
-            inverse_radius,
-            px,
-            pz,
-            vx,
-            vz,
-        },
+        &rollers,
         (has_defects, [inner_defect, outer_defect]),
         contacts,
         [fy, fz, moment],
@@ -364,22 +362,15 @@ pub(super) fn derivatives(
     let (d_spin, d_spin_rate) = rest.split_at_mut(n);
     // Multiplications by 1/m_b and 1/I_b: a division costs several multiplications' time.
     roller_equations(
-        (
-            carried[0],
-            carried[1],
-            1.0 / c.roller_mass,
-            1.0 / c.roller_inertia,
-        ),
-        radius,
-        radial_rate,
-        orbital_rate,
-        spin_rate,
-        sin,
-        cos,
-        inverse_radius,
-        fy,
-        fz,
-        moment,
+        &RollerLoads {
+            rollers: &rollers,
+            carried,
+            inverse_mass: 1.0 / c.roller_mass,
+            inverse_inertia: 1.0 / c.roller_inertia,
+            fy,
+            fz,
+            moment,
+        },
         d_radius,
         d_radial_rate,
         d_azimuth,

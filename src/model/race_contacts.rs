@@ -339,8 +339,10 @@ fn contact_forces<const DEFECTS: bool>(
     }
 }
 
-/// The rollers' kinematics a race-contact pass reads: polar state (r, ṙ, θ̇, ω_b), e_r =
-/// (cos θ, sin θ), 1/r, and centres and velocities relative to the outer ring.
+/// The rollers' kinematics that the race-contact pass and the roller equations read: polar state
+/// (r, ṙ, θ̇, ω_b), e_r = (cos θ, sin θ), 1/r, and centres and velocities relative to the outer
+/// ring. Rows that are only read can share a struct: the compiler needs to know only that the
+/// rows a pass writes are disjoint (each its own argument) from each other and from these.
 pub(super) struct RollerRows<'a> {
     pub radius: &'a [f64],
     pub radial_rate: &'a [f64],

@@ -3,6 +3,7 @@
 //! ([`roller_pair`]) and the roller equations of motion ([`roller_equations`]).
 
 use super::constants::Constants;
+use super::race_contacts::RollerRows;
 
 /// Roller–roller contact between centres (x_j, z_j) and (x_k, z_k) with velocities (Eqs. 2, 4,
 /// docs/model.md §9): the force on roller k along the line of centres (its negative acts on j) and
@@ -33,9 +34,9 @@ pub(super) fn roller_pair(
 }
 
 /// Pass 2 of [`derivatives`](super::derivatives::derivatives): centres p = r e_r and
-/// velocities ṙ e_r + r θ̇ e_θ relative to the outer ring, and 1/r. Each slice is its own
-/// argument, so the compiler knows they do not overlap and the loop vectorizes without run-time
-/// checks (as in the other per-roller passes).
+/// velocities ṙ e_r + r θ̇ e_θ relative to the outer ring, and 1/r. Each slice written is its
+/// own argument, so the compiler knows they do not overlap and the loop vectorizes without
+/// run-time checks (as in the other per-roller passes); the rows read come as one array.
 ///
 /// Returns whether any two neighbouring rollers (cyclic) are closer than √`pair_limit` (their
 /// diameter, with a margin), from the centres as the loop forms them: roller j is compared
@@ -44,13 +45,8 @@ pub(super) fn roller_pair(
 /// two stores just made, which the processor cannot forward: the loads would wait for the
 /// stores to reach the cache.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 pub(super) fn roller_centres(
-    radius: &[f64],
-    radial_rate: &[f64],
-    orbital_rate: &[f64],
-    sin: &[f64],
-    cos: &[f64],
+    [radius, radial_rate, orbital_rate, sin, cos]: [&[f64]; 5],
     pair_limit: f64,
     px: &mut [f64],
     pz: &mut [f64],
@@ -88,23 +84,28 @@ pub(super) fn roller_centres(
     touching | (dx * dx + dz * dz < pair_limit)
 }
 
+/// What the roller equations read: the rollers' kinematics, the frame's acceleration with
+/// gravity, 1/m_b and 1/I_b, and the force and spin moment on each roller.
+pub(super) struct RollerLoads<'a> {
+    pub rollers: &'a RollerRows<'a>,
+    /// (gy, gz) = g ẑ + q̈_o: gravity and the frame's acceleration act together [m/s²].
+    pub carried: [f64; 2],
+    pub inverse_mass: f64,
+    pub inverse_inertia: f64,
+    /// Force on roller j [N] and its spin moment [N·m].
+    pub fy: &'a [f64],
+    pub fz: &'a [f64],
+    pub moment: &'a [f64],
+}
+
 /// The roller equations of motion in the outer ring's translating frame (Eqs. 28–29,
-/// docs/model.md §8): gravity and the frame's acceleration act together as (gy, gz) =
-/// g ẑ + q̈_o; 1/m_b and 1/I_b given.
+/// docs/model.md §8) into the time derivatives of the six roller states. Everything read comes
+/// in one struct (`loads`); each row written is its own argument, so that the compiler knows
+/// they are disjoint (in a struct or an array they would not be, and the loop would not
+/// vectorize).
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 pub(super) fn roller_equations(
-    (gy, gz, inverse_mass, inverse_inertia): (f64, f64, f64, f64),
-    radius: &[f64],
-    radial_rate: &[f64],
-    orbital_rate: &[f64],
-    spin_rate: &[f64],
-    sin: &[f64],
-    cos: &[f64],
-    inverse_radius: &[f64],
-    fy: &[f64],
-    fz: &[f64],
-    moment: &[f64],
+    loads: &RollerLoads,
     d_radius: &mut [f64],
     d_radial_rate: &mut [f64],
     d_azimuth: &mut [f64],
@@ -112,6 +113,25 @@ pub(super) fn roller_equations(
     d_spin: &mut [f64],
     d_spin_rate: &mut [f64],
 ) {
+    let RollerLoads {
+        rollers,
+        carried: [gy, gz],
+        inverse_mass,
+        inverse_inertia,
+        fy,
+        fz,
+        moment,
+    } = *loads;
+    let RollerRows {
+        radius,
+        radial_rate,
+        orbital_rate,
+        spin_rate,
+        sin,
+        cos,
+        inverse_radius,
+        ..
+    } = *rollers;
     let n = radius.len();
     let (radial_rate, orbital_rate, spin_rate) =
         (&radial_rate[..n], &orbital_rate[..n], &spin_rate[..n]);
