@@ -190,25 +190,21 @@ pub(super) struct RingLoads {
     pub dissipated: f64,
 }
 
-/// Step 1 of [`race_contacts`] for rollers 0..N, on slices the compiler knows to be disjoint
-/// (each its own argument), so that the loop vectorizes without run-time overlap checks.
+/// Step 1 of [`race_contacts`] for rollers 0..N. The rows it reads come in `rollers` and the
+/// defect rows; the nine rows it writes are each their own argument, so that the compiler
+/// knows they are disjoint and the loop vectorizes without run-time overlap checks.
 /// `DEFECTS`: whether the model has defects; without, the defect rows (all zero) are not read.
+///
+/// The allowance of many arguments stays: the inner and the outer contacts of a row are N
+/// values apart in the same array, which the compiler proves disjoint only from separate
+/// arguments. With the outer rows in an array, or the rows split at N inside this function,
+/// the step ran many more instructions.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn contact_geometry<const DEFECTS: bool>(
     (rings, rb, ri, ro): (&RingKinematics, f64, f64, f64),
-    px: &[f64],
-    pz: &[f64],
-    vx: &[f64],
-    vz: &[f64],
-    spin_rate: &[f64],
-    radius: &[f64],
-    radial_rate: &[f64],
-    orbital_rate: &[f64],
-    inner_reduction: &[f64],
-    inner_rate: &[f64],
-    outer_reduction: &[f64],
-    outer_rate: &[f64],
+    rollers: &RollerRows,
+    [inner_defect, outer_defect]: [&DefectRows; 2],
     deflection: &mut [f64],
     rate: &mut [f64],
     slip: &mut [f64],
@@ -219,8 +215,15 @@ fn contact_geometry<const DEFECTS: bool>(
     nz_out: &mut [f64],
     inverse_out: &mut [f64],
 ) {
+    let n = rollers.px.len();
+    let (px, pz) = (&rollers.px[..n], &rollers.pz[..n]);
+    let (vx, vz) = (&rollers.vx[..n], &rollers.vz[..n]);
+    let spin_rate = &rollers.spin_rate[..n];
+    let (radius, radial_rate) = (&rollers.radius[..n], &rollers.radial_rate[..n]);
+    let orbital_rate = &rollers.orbital_rate[..n];
+    let (inner_reduction, inner_rate) = (&inner_defect.reduction[..n], &inner_defect.rate[..n]);
+    let (outer_reduction, outer_rate) = (&outer_defect.reduction[..n], &outer_defect.rate[..n]);
     let [yr, zr, vyr, vzr] = rings.inner;
-    let n = px.len();
     for j in 0..n {
         let (dx, dz) = (px[j] - yr, pz[j] - zr);
         let squared = dx * dx + dz * dz;
@@ -263,41 +266,77 @@ fn contact_geometry<const DEFECTS: bool>(
     }
 }
 
-/// Step 3 of [`race_contacts`] for rollers 0..N (each slice its own argument, as in
-/// [`contact_geometry`]). Without `DEFECTS` the defects' slope terms (zero) are left out; the
-/// results differ from adding the zeros at most in the sign of a zero.
+/// The rows [`contact_forces`] reads, for rollers 0..N: the contact laws' results of the
+/// inner and the outer contacts, the inner contacts' normals and inverse distances, the
+/// rollers' e_r and 1/r, and the defects' slopes. Rows that are only read can share a struct;
+/// the rows written are each their own argument (or rows of one array, a constant distance
+/// apart), so that the compiler knows they are disjoint.
+struct ForceRows<'a> {
+    load: &'a [f64],
+    ft: &'a [f64],
+    power: &'a [f64],
+    outer_load: &'a [f64],
+    outer_ft: &'a [f64],
+    outer_power: &'a [f64],
+    nx: &'a [f64],
+    nz: &'a [f64],
+    inverse: &'a [f64],
+    sin: &'a [f64],
+    cos: &'a [f64],
+    inverse_radius: &'a [f64],
+    inner_slope: &'a [f64],
+    inner_ring_slope: &'a [f64],
+    inner_spin_slope: &'a [f64],
+    outer_slope: &'a [f64],
+    outer_spin_slope: &'a [f64],
+}
+
+/// Step 3 of [`race_contacts`] for rollers 0..N: the rows it reads in one [`ForceRows`]; the rows
+/// it writes each their own argument, or rows of one array (`ring_terms`, whose rows lie a
+/// constant distance apart), so that the compiler knows they are disjoint. Without `DEFECTS`
+/// the defects' slope terms (zero) are left out; the results differ from adding the zeros at
+/// most in the sign of a zero.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 fn contact_forces<const DEFECTS: bool>(
     (rb, ri): (f64, f64),
-    load: &[f64],
-    ft: &[f64],
-    power: &[f64],
-    outer_load: &[f64],
-    outer_ft: &[f64],
-    outer_power: &[f64],
-    nx: &[f64],
-    nz: &[f64],
-    inverse: &[f64],
-    sin: &[f64],
-    cos: &[f64],
-    inverse_radius: &[f64],
-    inner_slope: &[f64],
-    inner_ring_slope: &[f64],
-    inner_spin_slope: &[f64],
-    outer_slope: &[f64],
-    outer_spin_slope: &[f64],
+    rows: &ForceRows,
     fy: &mut [f64],
     fz: &mut [f64],
     moment: &mut [f64],
-    inner_fy: &mut [f64],
-    inner_fz: &mut [f64],
-    outer_fy: &mut [f64],
-    outer_fz: &mut [f64],
-    inner_torque: &mut [f64],
-    dissipated: &mut [f64],
+    ring_terms: &mut [[f64; MAX_ROLLERS]; 6],
 ) {
+    let ForceRows {
+        load,
+        ft,
+        power,
+        outer_load,
+        outer_ft,
+        outer_power,
+        nx,
+        nz,
+        inverse,
+        sin,
+        cos,
+        inverse_radius,
+        inner_slope,
+        inner_ring_slope,
+        inner_spin_slope,
+        outer_slope,
+        outer_spin_slope,
+    } = *rows;
     let n = load.len();
+    let (fy, fz, moment) = (&mut fy[..n], &mut fz[..n], &mut moment[..n]);
+    let [
+        inner_fy,
+        inner_fz,
+        outer_fy,
+        outer_fz,
+        inner_torque,
+        dissipated,
+    ] = ring_terms;
+    let (inner_fy, inner_fz) = (&mut inner_fy[..n], &mut inner_fz[..n]);
+    let (outer_fy, outer_fz) = (&mut outer_fy[..n], &mut outer_fz[..n]);
+    let (inner_torque, dissipated) = (&mut inner_torque[..n], &mut dissipated[..n]);
     for j in 0..n {
         // Inner contact: N along +n on the roller, the traction and the tangential force of
         // a defect's slope (energy-consistent defects) along t = (−n_z, n_y).
@@ -399,13 +438,6 @@ pub(super) fn race_contacts(
 
     // 1. Geometry.
     {
-        let (px, pz) = (&rollers.px[..n], &rollers.pz[..n]);
-        let (vx, vz) = (&rollers.vx[..n], &rollers.vz[..n]);
-        let spin_rate = &rollers.spin_rate[..n];
-        let (radius, radial_rate) = (&rollers.radius[..n], &rollers.radial_rate[..n]);
-        let orbital_rate = &rollers.orbital_rate[..n];
-        let (inner_reduction, inner_rate) = (&inner_defect.reduction[..n], &inner_defect.rate[..n]);
-        let (outer_reduction, outer_rate) = (&outer_defect.reduction[..n], &outer_defect.rate[..n]);
         let [deflection, rate, slip] = &mut w.input;
         let (outer_deflection, deflection) = deflection[..2 * n].split_at_mut(n);
         let (outer_rate_out, rate) = rate[..2 * n].split_at_mut(n);
@@ -419,18 +451,8 @@ pub(super) fn race_contacts(
             defects,
             contact_geometry(
                 (rings, rb, ri, ro),
-                px,
-                pz,
-                vx,
-                vz,
-                spin_rate,
-                radius,
-                radial_rate,
-                orbital_rate,
-                inner_reduction,
-                inner_rate,
-                outer_reduction,
-                outer_rate,
+                rollers,
+                [inner_defect, outer_defect],
                 deflection,
                 rate,
                 slip,
@@ -473,18 +495,6 @@ pub(super) fn race_contacts(
             &rollers.cos[..n],
             &rollers.inverse_radius[..n],
         );
-        let [
-            inner_fy,
-            inner_fz,
-            outer_fy,
-            outer_fz,
-            inner_torque,
-            dissipated,
-        ] = &mut w.ring_terms;
-        let (inner_fy, inner_fz) = (&mut inner_fy[..n], &mut inner_fz[..n]);
-        let (outer_fy, outer_fz) = (&mut outer_fy[..n], &mut outer_fz[..n]);
-        let (inner_torque, dissipated) = (&mut inner_torque[..n], &mut dissipated[..n]);
-        let (fy, fz, moment) = (&mut fy[..n], &mut fz[..n], &mut moment[..n]);
         let (inner_slope, inner_ring_slope, inner_spin_slope) = (
             &inner_defect.slope_azimuth[..n],
             &inner_defect.slope_ring[..n],
@@ -494,37 +504,28 @@ pub(super) fn race_contacts(
             &outer_defect.slope_azimuth[..n],
             &outer_defect.slope_spin[..n],
         );
+        let rows = ForceRows {
+            load,
+            ft,
+            power,
+            outer_load,
+            outer_ft,
+            outer_power,
+            nx,
+            nz,
+            inverse,
+            sin,
+            cos,
+            inverse_radius,
+            inner_slope,
+            inner_ring_slope,
+            inner_spin_slope,
+            outer_slope,
+            outer_spin_slope,
+        };
         with_defects!(
             defects,
-            contact_forces(
-                (rb, ri),
-                load,
-                ft,
-                power,
-                outer_load,
-                outer_ft,
-                outer_power,
-                nx,
-                nz,
-                inverse,
-                sin,
-                cos,
-                inverse_radius,
-                inner_slope,
-                inner_ring_slope,
-                inner_spin_slope,
-                outer_slope,
-                outer_spin_slope,
-                fy,
-                fz,
-                moment,
-                inner_fy,
-                inner_fz,
-                outer_fy,
-                outer_fz,
-                inner_torque,
-                dissipated,
-            )
+            contact_forces((rb, ri), &rows, fy, fz, moment, &mut w.ring_terms)
         );
     }
 
