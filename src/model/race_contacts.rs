@@ -489,21 +489,6 @@ pub(super) fn race_contacts(
         let (outer_load, load) = load[..2 * n].split_at(n);
         let (outer_ft, ft) = ft[..2 * n].split_at(n);
         let (outer_power, power) = power[..2 * n].split_at(n);
-        let (nx, nz, inverse) = (&w.inner_nx[..n], &w.inner_nz[..n], &w.inner_inverse[..n]);
-        let (sin, cos, inverse_radius) = (
-            &rollers.sin[..n],
-            &rollers.cos[..n],
-            &rollers.inverse_radius[..n],
-        );
-        let (inner_slope, inner_ring_slope, inner_spin_slope) = (
-            &inner_defect.slope_azimuth[..n],
-            &inner_defect.slope_ring[..n],
-            &inner_defect.slope_spin[..n],
-        );
-        let (outer_slope, outer_spin_slope) = (
-            &outer_defect.slope_azimuth[..n],
-            &outer_defect.slope_spin[..n],
-        );
         let rows = ForceRows {
             load,
             ft,
@@ -511,17 +496,17 @@ pub(super) fn race_contacts(
             outer_load,
             outer_ft,
             outer_power,
-            nx,
-            nz,
-            inverse,
-            sin,
-            cos,
-            inverse_radius,
-            inner_slope,
-            inner_ring_slope,
-            inner_spin_slope,
-            outer_slope,
-            outer_spin_slope,
+            nx: &w.inner_nx[..n],
+            nz: &w.inner_nz[..n],
+            inverse: &w.inner_inverse[..n],
+            sin: &rollers.sin[..n],
+            cos: &rollers.cos[..n],
+            inverse_radius: &rollers.inverse_radius[..n],
+            inner_slope: &inner_defect.slope_azimuth[..n],
+            inner_ring_slope: &inner_defect.slope_ring[..n],
+            inner_spin_slope: &inner_defect.slope_spin[..n],
+            outer_slope: &outer_defect.slope_azimuth[..n],
+            outer_spin_slope: &outer_defect.slope_spin[..n],
         };
         with_defects!(
             defects,
