@@ -11,7 +11,7 @@ Coupling design (docs/model.md §4, §5, §8; README "Coupling to a vehicle mode
   spring. The FMU's default P0 = carBodyLoad + bearing weight would then be too small, so
   staticWheelLoadOverride = W + m_g g + (m_o + m_r + N_b m_b) g, the true static wheel load
   (64 kN here): the FMU starts in equilibrium with the suspension carrying W + m_g g, the housing
-  55 mm below the unloaded spring's position. The rollers are described relative to the housing,
+  46.1 mm ((W + m_g g)/k_p) below the unloaded spring's position. The rollers are described relative to the housing,
   so where it sits changes nothing.
 - Explicit, master-owned scheme, the same for every importer. Step n, [t_n, t_n + h_n]:
   1. inputs at t_n: frame z_n and velocity v_n; external track: TI at the wheel's distance x_n

@@ -9,6 +9,12 @@ model"); prints two tables.
    1 mm, 10 m cosine rail at 300 km/h, 0.3 s at 10 us, 0.1 ms and 1 ms steps, with input
    derivatives, with rate inputs only, and with neither: dynamic wheel-rail force amplitude
    max |P - mean P| after 20 ms on a common 1 ms grid.
+3. The rule for the communication step: the same bogie at 250 km/h on a rough rail (the sum of
+   `ROUGH_RAIL` cosines, wavelengths 20 m down to 1 m, 0.5 mm RMS in all), 0.3 s, with input
+   derivatives: the RMS difference of the wheel-rail force from the 10 us run on the common
+   1 ms grid after 20 ms, relative to the 10 us run's dynamic RMS, at 0.1, 0.25, 0.5 and 1 ms.
+   The shortest wavelength passes at V/lambda = 69 Hz. The inputs follow Taylor polynomials of
+   order 2 inside a step, so the error grows about as (step x frequency)^3.
 
 An FMU without input derivatives (canInterpolateInputs="false") runs the 'held' column only.
 
@@ -32,6 +38,20 @@ OFFSETS_MM = (0.0, 0.1, 1.0, 5.0, 11.0, 30.0)
 SUPPORT = {"supportStiffness": 5.0e6, "supportDamping": 1.0e4, "staticWheelLoadOverride": 63_900.0,
            "carBodyLoad": 0.0}
 RAIL_SPEED = 300 / 3.6
+ROUGH_SPEED = 250 / 3.6
+# (wavelength [m], amplitude [m], phase [rad]): a rail with wavelengths from 20 m down to 1 m.
+ROUGH_RAIL = ((20.0, 5e-4, 0.3), (7.0, 3e-4, 1.1), (3.0, 1.5e-4, 2.0), (1.5, 8e-5, 0.7),
+              (1.0, 5e-5, 2.9))
+
+
+def rough_rail(x: float) -> float:
+    return sum(a * math.cos(2 * math.pi * x / w + p) for w, a, p in ROUGH_RAIL)
+
+
+def on_grid(r, every_s=1e-3, after_s=0.02):
+    t = r["time"]
+    keep = (np.abs(t / every_s - np.round(t / every_s)) < 1e-6) & (t >= after_s - 1e-12)
+    return r["wheelRailForce"][keep]
 
 
 def offset_rms(fmu: str, offset: float) -> tuple[float, float]:
@@ -85,6 +105,22 @@ def main() -> int:
             except Exception as error:
                 cells.append(f"failed ({str(error)[:40]})")
         print(f"| {step_us} us | " + " | ".join(cells) + " |", flush=True)
+    if not interpolates:
+        return 0
+
+    print("\n3. wheel-rail force on a rough rail (wavelengths 20 m to 1 m) at 250 km/h, input "
+          "derivatives: RMS difference from the 10 us run, relative to its dynamic RMS:")
+    print("| step | RMS error | max error [N] |")
+    print("|---|---|---|")
+    scenario = Scenario(track="external", profile=rough_rail,
+                        parameters={"shaftSpeed": ROUGH_SPEED / 0.43}, interpolation="derivatives")
+    reference = on_grid(run_fmpy(args.fmu, scenario, step_sequence(0.3, (10,))))
+    dynamic = float(np.sqrt(np.mean((reference - reference.mean()) ** 2)))
+    for step_us in (100, 250, 500, 1000):
+        p = on_grid(run_fmpy(args.fmu, scenario, step_sequence(0.3, (step_us,))))
+        error = p - reference
+        print(f"| {step_us / 1000:g} ms | {100 * np.sqrt(np.mean(error ** 2)) / dynamic:.2f} % | "
+              f"{np.max(np.abs(error)):.0f} |", flush=True)
     return 0
 
 

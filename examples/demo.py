@@ -42,6 +42,7 @@ MARKED = [
     ("shaft", "frequency.shaft", 1.0),
     ("cage", "frequency.cage", 1.0),
 ]
+DEFECT_WIDTHS = ("outerRaceDefect.width", "innerRaceDefect.width", "rollerDefect.width")
 # Band-pass for the envelope, as fractions of the Nyquist frequency.
 BAND = (0.2, 0.8)
 
@@ -112,6 +113,16 @@ def main() -> int:
     print(f"cage speed  {cage_rpm:.6g} rpm (mean over the second half) "
           f"vs frequency.cage {60 * float(result['frequency.cage'][-1]):.6g} rpm")
     bin_width = freqs[1] - freqs[0] if len(freqs) > 1 else math.inf
+    start = {v.name: v.start for v in model.modelVariables}
+    defects = [name for name in DEFECT_WIDTHS if float(start.get(name) or 0.0) > 0.0]
+    if defects:
+        print(f"defects: {', '.join(f'{n} = {float(start[n]) * 1e3:g} mm' for n in defects)}; "
+              "their lines in the envelope spectrum:")
+    else:
+        print("healthy bearing (no defect in the default experiment): a defect would show as a "
+              "line at its frequency below. A healthy bearing shows the rollers passing the "
+              "load zone at N_b x f_c, which equals BPFO, so a peak there is no fault; the other "
+              "lines should be absent or weak.")
     for label, f in marked:
         # ±5 %, widened to at least 1.5 bins on each side for short runs.
         window = max(0.05, 1.5 * bin_width / f) if f > 0 else 0.05
