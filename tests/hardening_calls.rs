@@ -1023,12 +1023,13 @@ fn every_parameter_rule_is_refused_at_exit_initialization() {
         "innerRaceDefect.width",
         "rollerDefect.width",
     ] {
-        for value in [-1e-3, 0.026, nan] {
+        // Table 1's roller: 26 mm, so at most 13 mm (its radius).
+        for value in [-1e-3, 0.0131, 0.0259, 0.026, nan] {
             rules.push((
                 vec![(name, value)],
                 name,
                 format!("{value}"),
-                "smaller than the roller diameter",
+                "at most the roller radius 0.013 m",
             ));
         }
     }
@@ -1748,4 +1749,30 @@ fn restoring_a_state_of_other_parameters_says_which_it_replaces() {
     assert!(fmu.messages_since(before).is_empty());
     fmu.free_state(same);
     donor.free_state(state);
+}
+
+/// A defect wider than the model was checked at (15 % of the roller diameter, 3.9 mm on
+/// Table 1) is accepted with a notice naming it at fmi2ExitInitializationMode (delivered with
+/// logging off; the status stays fmi2OK); the paper's 3.132 mm passes silently.
+#[test]
+fn a_defect_beyond_the_checked_widths_is_accepted_with_a_notice() {
+    for (width, noticed) in [(5e-3, true), (3.132e-3, false)] {
+        let fmu = Fmu::with("wide", false, true);
+        fmu.setup(Some(1.0));
+        fmu.enter();
+        assert_eq!(fmu.set_real("outerRaceDefect.width", width), OK);
+        let before = fmu.log_len();
+        assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
+        let lines = fmu.messages_since(before);
+        if noticed {
+            assert_eq!(lines.len(), 1, "{lines:?}");
+            assert!(
+                lines[0].contains("outerRaceDefect.width = 0.005 is accepted but wider than"),
+                "{}",
+                lines[0]
+            );
+        } else {
+            assert!(lines.is_empty(), "{lines:?}");
+        }
+    }
 }

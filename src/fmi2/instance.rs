@@ -288,6 +288,12 @@ impl Instance {
         };
         self.state = LifecycleState::StepComplete;
         self.log_event("fmi2ExitInitializationMode: model built");
+        for (parameter, value, why) in self.parameters.outside_checked_range() {
+            let name = interface::info_of(variables::parameter_variable(parameter)).name;
+            self.logger.notice(&format!(
+                "fmi2ExitInitializationMode: {name} = {value} is accepted but {why}"
+            ));
+        }
         let h = self.parameters.substep_size;
         if h > accurate {
             // Accepted (it is stable) and returned with fmi2OK: a deliberate choice of the user,

@@ -146,6 +146,15 @@ pub const ACCURATE_FRACTION: f64 = 0.12;
 pub const MIN_SENSOR_FREQUENCY: f64 = 1.0;
 pub const MAX_SENSOR_FREQUENCY: f64 = 1e6;
 
+/// Largest accepted defect width W_d as a fraction of the roller diameter: the roller radius
+/// (see `check_values`).
+pub const MAX_DEFECT_WIDTH_FRACTION: f64 = 0.5;
+
+/// Widths above this fraction of the roller diameter (3.9 mm on Table 1's 26 mm roller) are
+/// accepted but lie outside what the model was checked at: the paper's 3.132 mm (12 %) and the
+/// tests' widths up to it.
+pub const CHECKED_DEFECT_WIDTH_FRACTION: f64 = 0.15;
+
 /// Smallest accepted substep [s]: a corrupted FMU state or a careless unit (1e-12 instead of
 /// 1e-6) would otherwise make one doStep take hours.
 pub const MIN_SUBSTEP: f64 = 1e-9;
@@ -496,6 +505,37 @@ impl Parameters {
         })
     }
 
+    /// What is accepted but lies outside the range the model was checked at, in words, for the
+    /// log: defect widths above [`CHECKED_DEFECT_WIDTH_FRACTION`] of the roller diameter.
+    pub fn outside_checked_range(&self) -> Vec<(Parameter, f64, String)> {
+        let checked = CHECKED_DEFECT_WIDTH_FRACTION * self.roller_diameter;
+        [
+            (
+                Parameter::OuterRaceDefectWidth,
+                self.outer_race_defect_width,
+            ),
+            (
+                Parameter::InnerRaceDefectWidth,
+                self.inner_race_defect_width,
+            ),
+            (Parameter::RollerDefectWidth, self.roller_defect_width),
+        ]
+        .into_iter()
+        .filter(|&(_, width)| width > checked)
+        .map(|(parameter, width)| {
+            (
+                parameter,
+                width,
+                format!(
+                    "wider than {checked} m ({:.0} % of the roller diameter), beyond the widths \
+                     the model was checked at (the paper's 3.132 mm and less)",
+                    100.0 * CHECKED_DEFECT_WIDTH_FRACTION
+                ),
+            )
+        })
+        .collect()
+    }
+
     /// Checks each value on its own (finite, sign, range); the geometry as a whole is checked in
     /// [`Parameters::derive`].
     fn check_values(&self) -> Result<(), ModelError> {
@@ -583,14 +623,21 @@ impl Parameters {
             ),
             (Parameter::RollerDefectWidth, self.roller_defect_width),
         ] {
-            if !width.is_finite() || width < 0.0 || width >= self.roller_diameter {
+            // At most the roller radius r_b: then the roller dips H_rb = r_b (1 - sqrt(3/4)),
+            // 13.4 % of its radius, into the pit (Eqs. 16, 21-22), twenty times the paper's
+            // 3.132 mm pit. Wider, the chord model describes a trench of up to the roller's
+            // radius, not a spall whose edges the roller rolls over (a 25.9 mm pit on the 26 mm
+            // roller would be 11 mm deep).
+            let max_width = MAX_DEFECT_WIDTH_FRACTION * self.roller_diameter;
+            if !width.is_finite() || width < 0.0 || width > max_width {
                 return Err(invalid(
                     name,
                     width,
                     format!(
-                        "must be finite, >= 0 (0 = no defect) and smaller than the roller \
-                         diameter {} m (the chord depth of Eqs. 16, 21-22 needs W_d < d_b)",
-                        self.roller_diameter
+                        "must be finite, >= 0 (0 = no defect) and at most the roller radius \
+                         {max_width} m (smaller than the roller diameter, by more than half: \
+                         wider, the roller would drop more than 13 % of its radius into the pit \
+                         and the model of a spall no longer holds)"
                     ),
                 ));
             }
