@@ -313,7 +313,7 @@ class FmpyBackend:
     def step(self, t_ns: int, h_ns: int, inputs: dict, derivatives: dict | None = None) -> dict:
         self.set(inputs)
         self.set_derivatives(derivatives or {})
-        # fmi2DoStep itself: FMU2Slave.doStep drops the status (fmi2Warning on contact loss).
+        # fmi2DoStep itself: FMU2Slave.doStep drops the status (a warning would be lost).
         self.statuses.append(int(self.slave.fmi2DoStep(self.slave.component, t_ns * 1e-9, h_ns * 1e-9, 1)))
         return self.get(RECORDED)
 

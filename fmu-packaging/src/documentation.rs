@@ -8,7 +8,7 @@ use std::fmt::Write;
 use quick_xml::escape::escape;
 
 use crate::figures::Figure;
-use crate::model_description::ModelDescription;
+use model_description::ModelDescription;
 
 /// Frames and conventions of the model. Hand-written: the XML cannot say this.
 const CONVENTIONS: &str = r#"<h2>The model</h2>
@@ -245,7 +245,7 @@ fn write_log_categories(html: &mut String, model: &ModelDescription) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model_description::{parse, tests::SAMPLE};
+    use model_description::{parse, sample::SAMPLE};
 
     #[test]
     fn every_variable_is_listed_once_with_its_unit() {

@@ -18,7 +18,6 @@ mod documentation;
 mod error;
 mod figures;
 mod markdown;
-mod model_description;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -260,7 +259,7 @@ mod tests {
         let _ = std::fs::remove_dir_all(&directory);
         std::fs::create_dir_all(&directory).unwrap();
         let description = directory.join("modelDescription.xml");
-        std::fs::write(&description, model_description::tests::SAMPLE).unwrap();
+        std::fs::write(&description, model_description::sample::SAMPLE).unwrap();
         let library = directory.join("libsample.so");
         std::fs::write(&library, b"\x7fELF not really").unwrap();
         let options = Options {

@@ -1,6 +1,6 @@
 //! Reads the parts of an FMI 2.0 `modelDescription.xml` that the packager, the documentation
-//! page and the crate's `build.rs` need: the one parser of the XML (build.rs includes this file
-//! with `#[path]`). This is not a validator (fmpy's validator is run by the Python tests); it
+//! page and the FMU crate's `build.rs` need: the one parser of the XML, a crate both depend on,
+//! and the one derivation of its GUID ([`guid`]; the `guid` binary checks or refreshes it). This is not a validator (fmpy's validator is run by the Python tests); it
 //! only insists on what packaging cannot do without: the root element and a co-simulation
 //! `modelIdentifier` that is a plain file name. build.rs adds its own checks (value
 //! references, names, types, start values).
@@ -237,13 +237,14 @@ fn read_attributes(element: &BytesStart) -> Result<BTreeMap<String, String>, Str
     Ok(map)
 }
 
-#[cfg(test)]
-pub(crate) mod tests {
-    use super::*;
+pub mod guid;
 
-    /// A small but complete description: a typed unit via `declaredType`, an escaped
-    /// description, an empty-element variable is not allowed by FMI but must not be lost.
-    pub(crate) const SAMPLE: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+/// A small but complete description, for the tests of this crate and of the packager.
+#[doc(hidden)]
+pub mod sample {
+    /// A typed unit via `declaredType`, an escaped description, an empty-element variable
+    /// (not allowed by FMI, but it must not be lost).
+    pub const SAMPLE: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="Sample" guid="{0000}" version="1.2"
     description="A &lt;small&gt; &amp; simple model">
   <CoSimulation modelIdentifier="Sample_1" canHandleVariableCommunicationStepSize="true"/>
@@ -273,6 +274,12 @@ pub(crate) mod tests {
   <ModelStructure><Outputs><Unknown index="4"/></Outputs></ModelStructure>
 </fmiModelDescription>
 "#;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sample::SAMPLE;
+    use super::*;
 
     #[test]
     fn sample_is_read_with_defaults_and_declared_type_units() {
