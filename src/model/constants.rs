@@ -4,10 +4,11 @@
 
 use super::contact::{ContactDamping, ContactLaws};
 use super::defects::Defects;
+use super::derived::Derived;
 use super::elementary;
 use super::inputs::Inputs;
 use super::layout::{DISTANCE, INNER_Z, RollerLayout};
-use super::parameters::{ContactDampingModel, Derived, Parameters, WheelRailMode};
+use super::parameters::{ContactDampingModel, Parameters, WheelRailMode};
 use super::sensor::SensorChain;
 use super::track::{TrackProfile, TrackSource};
 

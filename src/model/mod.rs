@@ -12,6 +12,7 @@ mod contact;
 mod defect_rows;
 mod defects;
 mod derivatives;
+mod derived;
 pub mod elementary;
 mod energy;
 mod equilibrium;
@@ -32,14 +33,15 @@ mod track;
 
 pub use api::{Model, ModelSnapshot, Outputs, RingMotion, RollerState};
 pub use defects::DefectShape;
+pub use derived::Derived;
 pub use error::ModelError;
 pub use frequencies::Frequencies;
 pub use input_trajectory::{InputDerivatives, InputHistory, MAX_INPUT_DERIVATIVE_ORDER};
 pub use inputs::{INPUT_COUNT, INPUT_RANGES, Input, Inputs};
 pub use parameter_names::Parameter;
 pub use parameters::{
-    ContactDampingModel, Derived, MAX_CONTACT_DAMPING_RATIO, MAX_ROLLERS, Parameters,
-    WheelRailMode, range_rule,
+    ContactDampingModel, MAX_CONTACT_DAMPING_RATIO, MAX_ROLLERS, Parameters, WheelRailMode,
+    range_rule,
 };
 pub use sensor::{SENSOR_STATES, SensorChain};
 pub use track::{A_V_HIGH, A_V_LOW, TrackProfile, TrackSource, TrackSpec, german_vertical_psd};
