@@ -1776,3 +1776,40 @@ fn a_defect_beyond_the_checked_widths_is_accepted_with_a_notice() {
         }
     }
 }
+
+/// A shaft speed beyond the speeds the model was checked at (2400 rpm) is accepted (its
+/// declared range is wider) with one notice per run, at fmi2ExitInitializationMode or at the
+/// first step after it is set; 1590 rpm passes silently.
+#[test]
+fn a_shaft_speed_beyond_the_checked_speeds_is_accepted_with_one_notice() {
+    let fmu = Fmu::with("fast", false, true);
+    fmu.setup(Some(1.0));
+    fmu.enter();
+    assert_eq!(fmu.set_real("shaftSpeed", 1500.0), OK);
+    assert_eq!(fmu.set_real("carBodyLoad", 21_250.0), OK);
+    let before = fmu.log_len();
+    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
+    let lines = fmu.messages_since(before);
+    assert_eq!(lines.len(), 1, "{lines:?}");
+    assert!(
+        lines[0].contains("shaftSpeed = 1500 rad/s (14324 rpm, 2322 km/h"),
+        "{}",
+        lines[0]
+    );
+    let before = fmu.log_len();
+    assert_eq!(fmu.step(0.0, 1e-5), OK);
+    assert!(fmu.messages_since(before).is_empty(), "once per run");
+
+    let fmu = Fmu::with("normal", false, true);
+    fmu.initialize();
+    let before = fmu.log_len();
+    assert_eq!(fmu.step(0.0, 1e-5), OK);
+    assert!(fmu.messages_since(before).is_empty());
+    assert_eq!(fmu.set_real("shaftSpeed", 300.0), OK);
+    assert_eq!(fmu.step(1e-5, 1e-5), OK);
+    let lines = fmu.messages_since(before);
+    assert!(
+        lines.len() == 1 && lines[0].starts_with("fmi2DoStep: shaftSpeed = 300"),
+        "{lines:?}"
+    );
+}

@@ -63,6 +63,8 @@ pub struct Instance {
     time: f64,
     /// `fmi2Terminated`: true after a diverged step.
     terminated: bool,
+    /// Whether this run has said that the shaft speed is beyond the checked speeds.
+    fast_noticed: bool,
     parameters: Parameters,
     inputs: Inputs,
     /// Derivatives of the inputs (`fmi2SetRealInputDerivatives`), each with respect to the
@@ -118,6 +120,7 @@ pub fn instantiate(arguments: InstantiateArguments) -> Option<Box<Instance>> {
         stop_time: None,
         time: 0.0,
         terminated: false,
+        fast_noticed: false,
         parameters: Parameters::default(),
         inputs: Inputs::default(),
         input_derivatives: InputDerivatives::default(),
@@ -288,6 +291,7 @@ impl Instance {
         };
         self.state = LifecycleState::StepComplete;
         self.log_event("fmi2ExitInitializationMode: model built");
+        self.notice_speed_beyond_checked("fmi2ExitInitializationMode");
         for (parameter, value, why) in self.parameters.outside_checked_range() {
             let name = interface::info_of(variables::parameter_variable(parameter)).name;
             self.logger.notice(&format!(
@@ -323,11 +327,29 @@ impl Instance {
         self.stop_time = None;
         self.time = 0.0;
         self.terminated = false;
+        self.fast_noticed = false;
         self.model = None;
         self.outputs = None;
         self.apply_start_values();
         self.log_event("fmi2Reset: back to Instantiated with the start values");
         Ok(Fmi2Status::Ok)
+    }
+
+    /// Once per run: a notice when the shaft speed lies beyond the speeds the model was checked
+    /// at (accepted: the declared range is wider).
+    fn notice_speed_beyond_checked(&mut self, function: &str) {
+        let speed = self.inputs.shaft_speed;
+        if !self.fast_noticed && speed.abs() > CHECKED_SHAFT_SPEED {
+            self.fast_noticed = true;
+            let rpm = speed * 30.0 / std::f64::consts::PI;
+            let kmh = speed.abs() * self.parameters.wheel_radius * 3.6;
+            self.logger.notice(&format!(
+                "{function}: shaftSpeed = {speed} rad/s ({rpm:.0} rpm, {kmh:.0} km/h on the \
+                 {} m wheel) is accepted but beyond the speeds the model was checked at (up to \
+                 2400 rpm)",
+                self.parameters.wheel_radius
+            ));
+        }
     }
 
     /// Builds the model from the current parameters and inputs if there is none.
@@ -595,6 +617,7 @@ impl Instance {
                 "fmi2DoStep: a step to t = {end} passes stopTime = {stop}"
             ));
         }
+        self.notice_speed_beyond_checked("fmi2DoStep");
         let Some(model) = self.model.as_mut() else {
             return refuse("fmi2DoStep: no model (internal error)");
         };
@@ -845,6 +868,10 @@ impl Instance {
         Ok(state)
     }
 }
+
+/// The fastest shaft speed the tests and studies ran the model at, 2400 rpm [rad/s] (the speed
+/// sweep's last point; 389 km/h on Table 1's 0.43 m wheel).
+const CHECKED_SHAFT_SPEED: f64 = 2400.0 * std::f64::consts::PI / 30.0;
 
 /// Why a call is refused, with the message the host's logger gets. Returned by every
 /// [`Instance`] method an export calls; [`Instance::call`] logs it and, for `Error`, puts the
