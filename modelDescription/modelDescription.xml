@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AxleBoxBearing"
-  guid="{e636ccdd-d62c-1cdc-15a7-1dc4f0618a0c}"
+  guid="{89bc651d-fc42-9e2d-5c9f-abb124f731b9}"
   description="Gupta-type dynamic model of a high-speed-train axle-box cylindrical roller bearing (rollers, rings, housing support, Hertzian wheel-rail contact). Frame: X shaft axis, Y horizontal, Z vertical up; azimuth from +Y towards +Z; load zone at the top."
   version="0.1.0"
   generationTool="AxleBoxBearing (hand-maintained XML; build.rs generates the Rust binding)"
@@ -265,8 +265,8 @@
       <Real declaredType="Time"/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="shaftSpeed" valueReference="40" causality="input" variability="continuous" description="Shaft (inner ring) angular speed about +X (positive turns +Y towards +Z); |shaftSpeed| &lt;= 1500 rad/s, else refused (fmi2Discard)">
-      <Real min="-1500" max="1500" declaredType="AngularVelocity" start="166.504410640259"/>
+    <ScalarVariable name="shaftSpeed" valueReference="40" causality="input" variability="continuous" description="Shaft (inner ring) angular speed about +X (positive turns +Y towards +Z) in rad/s, not rpm (1590 rpm = 166.5 rad/s); |shaftSpeed| &lt;= 650 rad/s (1006 km/h on a 0.43 m wheel), else refused (fmi2Discard)">
+      <Real min="-650" max="650" declaredType="AngularVelocity" start="166.504410640259"/>
     </ScalarVariable>
     <!-- 28 -->
     <ScalarVariable name="carBodyLoad" valueReference="41" causality="input" variability="continuous" description="Car-body load W pressing the housing down (along -Z); 0..1e6 N, else refused (fmi2Discard)">

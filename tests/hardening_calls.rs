@@ -833,8 +833,10 @@ fn refused_inputs_are_discarded_and_the_old_value_kept() {
     let inf = f64::INFINITY;
     let nan = f64::NAN;
     let refused: &[(&str, f64, &str)] = &[
-        ("shaftSpeed", 1500.001, "at most 1500"),
-        ("shaftSpeed", -1500.001, "at most 1500"),
+        ("shaftSpeed", 650.001, "at most 650"),
+        ("shaftSpeed", -650.001, "at most 650"),
+        // 1590 rpm given as rad/s: a careless unit.
+        ("shaftSpeed", 1590.0, "at most 650"),
         ("carBodyLoad", -1.0, "must lie in [0, 1000000]"),
         ("carBodyLoad", 1.0e6 + 1.0, "must lie in [0, 1000000]"),
         ("frameDisplacement.y", 0.1001, "at most 0.1"),
@@ -867,8 +869,8 @@ fn refused_inputs_are_discarded_and_the_old_value_kept() {
         }
     }
     let accepted: &[(&str, f64)] = &[
-        ("shaftSpeed", 1500.0),
-        ("shaftSpeed", -1500.0),
+        ("shaftSpeed", 650.0),
+        ("shaftSpeed", -650.0),
         ("carBodyLoad", 0.0),
         ("carBodyLoad", 1.0e6),
         ("frameDisplacement.y", -0.1),
@@ -927,7 +929,7 @@ fn refused_inputs_are_discarded_and_the_old_value_kept() {
         }
         for &(name, value) in accepted {
             // At the start time in StepComplete the bearing settles again on the new inputs;
-            // where no equilibrium exists (−1500 rad/s without car-body load) the value is
+            // where no equilibrium exists (−650 rad/s without car-body load) the value is
             // still taken, with a warning that the start state is kept.
             let status = fmu.set_real(name, value);
             let warned = state == State::StepComplete
@@ -947,7 +949,7 @@ fn refused_inputs_are_discarded_and_the_old_value_kept() {
         assert_eq!(fmu.set_real(name, value), DISCARD);
     }
     assert_eq!(fmu.step(0.0, 1e-5), OK, "{}", fmu.last_message());
-    assert_eq!(cases, 3 * (16 + 27));
+    assert_eq!(cases, 3 * (17 + 27));
 }
 
 /// (parameters set, name in the message, value in the message, part of the rule)
@@ -1785,14 +1787,14 @@ fn a_shaft_speed_beyond_the_checked_speeds_is_accepted_with_one_notice() {
     let fmu = Fmu::with("fast", false, true);
     fmu.setup(Some(1.0));
     fmu.enter();
-    assert_eq!(fmu.set_real("shaftSpeed", 1500.0), OK);
+    assert_eq!(fmu.set_real("shaftSpeed", 500.0), OK);
     assert_eq!(fmu.set_real("carBodyLoad", 21_250.0), OK);
     let before = fmu.log_len();
     assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
     let lines = fmu.messages_since(before);
     assert_eq!(lines.len(), 1, "{lines:?}");
     assert!(
-        lines[0].contains("shaftSpeed = 1500 rad/s (14324 rpm, 2322 km/h"),
+        lines[0].contains("shaftSpeed = 500 rad/s (4775 rpm, 774 km/h"),
         "{}",
         lines[0]
     );

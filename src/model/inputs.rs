@@ -40,8 +40,11 @@ impl Default for Inputs {
     }
 }
 
-/// Largest accepted |shaft speed| [rad/s] (≈ 14 300 rpm, 2 300 km/h on a 0.43 m wheel).
-pub const MAX_SHAFT_SPEED: f64 = 1500.0;
+/// Largest accepted |shaft speed| [rad/s]: 6 207 rpm, 1 006 km/h on Table 1's 0.43 m wheel
+/// (702 km/h on a 0.3 m one). No wheel on a rail has come near it (the rail speed record, a
+/// TGV's 574.8 km/h of 2007); more is a careless unit (1590 rpm entered as 1590 rad/s would be
+/// 2 461 km/h), not a train. The XML declares the same range (a test ties them).
+pub const MAX_SHAFT_SPEED: f64 = 650.0;
 /// Largest accepted car-body load [N] (100 t on one axle box).
 pub const MAX_CAR_BODY_LOAD: f64 = 1.0e6;
 /// Largest accepted |frame displacement| [m].
