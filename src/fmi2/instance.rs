@@ -466,23 +466,13 @@ impl Instance {
             if let Err(message) = Self::check_type(function, info, value_type) {
                 return refuse(message);
             }
+            // The model is tried once per call: after a failure the other variables that need
+            // it read as not computable too (building it can mean an equilibrium search).
             if variables::needs_model(info)
-                && let Err(message) = self.ensure_outputs()
+                && (not_yet.is_some()
+                    || self.ensure_outputs_or_note(function, info, &mut not_yet)?)
             {
-                if self.state != LifecycleState::InitializationMode {
-                    return refuse(format!(
-                        "{}: {} cannot be computed: {message}",
-                        function.c_name(),
-                        info.name
-                    ));
-                }
                 store(position, variables::not_computable(info.value_type));
-                not_yet.get_or_insert(format!(
-                    "{}: {} and what else needs the model read as NaN (false, 0): the settings \
-                     so far give no model ({message}); fmi2ExitInitializationMode checks them",
-                    function.c_name(),
-                    info.name
-                ));
                 continue;
             }
             let view = View {
@@ -506,6 +496,34 @@ impl Instance {
             return Ok(Fmi2Status::Warning);
         }
         Ok(Fmi2Status::Ok)
+    }
+
+    /// [`Instance::ensure_outputs`] for `info` in a get: `Ok(false)` when the outputs are
+    /// current; when they cannot be, a refusal outside Initialization Mode and, in it, the
+    /// warning's text in `not_yet` and `Ok(true)` (the variable reads as not computable).
+    fn ensure_outputs_or_note(
+        &mut self,
+        function: Function,
+        info: &VariableInfo,
+        not_yet: &mut Option<String>,
+    ) -> Outcome<bool> {
+        let Err(message) = self.ensure_outputs() else {
+            return Ok(false);
+        };
+        if self.state != LifecycleState::InitializationMode {
+            return refuse(format!(
+                "{}: {} cannot be computed: {message}",
+                function.c_name(),
+                info.name
+            ));
+        }
+        *not_yet = Some(format!(
+            "{}: {} and what else needs the model read as NaN (false, 0): the settings so far \
+             give no model ({message}); fmi2ExitInitializationMode checks them",
+            function.c_name(),
+            info.name
+        ));
+        Ok(true)
     }
 
     /// Makes `self.outputs` current: builds the model lazily in InitializationMode.
