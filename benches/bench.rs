@@ -7,7 +7,7 @@
 //! | (none) | machine, real-time factors, ns per RK4 step vs roller count, C-ABI overhead, heap |
 //! | `--accuracy` | accuracy–cost study against a 0.25 µs reference and the stability limit |
 //! | `--rtf-only` | the machine and the real-time factors per path, nothing else |
-//! | `--profile-only [outer\|defects-track]` | 0.02 s of the healthy Table 1 case (or the outer-defect, or the three defects on a track), nothing else (for callgrind) |
+//! | `--profile-only [outer\|defects-track\|creep\|flat\|polygon\|flexible-track]` | 0.02 s of the healthy Table 1 case (or the outer-defect, the three defects on a track, or the healthy case with one option on), nothing else (for callgrind) |
 //! | `--abi-instructions S` | C-ABI vs direct doStep loops alone, for callgrind instruction counts |
 //! | `--memory-child` | (internal) RSS of one C-ABI instance in a fresh process |
 //!
@@ -27,7 +27,7 @@ use axle_box_bearing::fmi2::exports_unsafe::*;
 use axle_box_bearing::fmi2::types::*;
 use axle_box_bearing::interface::{GUID, VARIABLES};
 use axle_box_bearing::model::{
-    InputDerivatives, Inputs, Model, ModelError, Parameters, TrackSource,
+    InputDerivatives, Inputs, Model, ModelError, Parameters, TrackSource, TrackStructure,
 };
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
@@ -248,6 +248,13 @@ fn healthy_with_polygonal_wheel() -> Parameters {
     }
 }
 
+fn healthy_on_flexible_track() -> Parameters {
+    Parameters {
+        track_structure: TrackStructure::Flexible,
+        ..Parameters::default()
+    }
+}
+
 fn outer_defect() -> Parameters {
     Parameters {
         outer_race_defect_width: DEFECT_WIDTH,
@@ -329,7 +336,7 @@ fn real_time_factors() {
         warning.map(|w| format!(" ({w})")).unwrap_or_default()
     );
     println!("   chosen because: {}", choice.reason());
-    let cases: [Case; 6] = [
+    let cases: [Case; 7] = [
         ("healthy Table 1", healthy),
         ("outer-race defect 3.132 mm at π/2", outer_defect),
         (
@@ -344,6 +351,10 @@ fn real_time_factors() {
         (
             "healthy Table 1, order-20 polygonal wheel",
             healthy_with_polygonal_wheel,
+        ),
+        (
+            "healthy Table 1 on the flexible (ballasted) track",
+            healthy_on_flexible_track,
         ),
     ];
     let mut samples = vec![vec![Vec::new(); cases.len()]; paths.len()];
@@ -940,7 +951,15 @@ fn profile_only(case: Option<&str>, seconds: Option<&str>) {
     let parameters = match case {
         Some("outer") => outer_defect(),
         Some("defects-track") => all_defects_track(),
-        _ => healthy(),
+        Some("creep") => healthy_with_creep(),
+        Some("flat") => healthy_with_wheel_flat(),
+        Some("polygon") => healthy_with_polygonal_wheel(),
+        Some("flexible-track") => healthy_on_flexible_track(),
+        None | Some("healthy") => healthy(),
+        Some(other) => panic!(
+            "--profile-only {other}: unknown case (healthy, outer, defects-track, creep, flat, \
+             polygon, flexible-track)"
+        ),
     };
     let mut m = model(parameters);
     let (wall, cpu) = time_advance(&mut m, seconds, 1e-3);

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AxleBoxBearing"
-  guid="{3228e0c8-8f5e-2926-1424-d242eedb4893}"
+  guid="{f9bafbb1-1e10-f0bb-522b-d8d453a9daa7}"
   description="Gupta-type dynamic model of a high-speed-train axle-box cylindrical roller bearing (rollers, rings, housing support, Hertzian wheel-rail contact). Frame: X shaft axis, Y horizontal, Z vertical up; azimuth from +Y towards +Z; load zone at the top."
   version="0.1.0"
   generationTool="AxleBoxBearing (hand-maintained XML; build.rs generates the Rust binding)"
@@ -53,6 +53,12 @@
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="N.m2">
+      <BaseUnit kg="1" m="3" s="-2"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -151,6 +157,12 @@
       <Enumeration quantity="WheelRailMode">
         <Item name="hertz" value="1" description="Hertz contact of Eq. 13 with the track irregularity"/>
         <Item name="external" value="2" description="The input wheelRailForce.input (a vehicle-track model computes the contact)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="TrackStructure">
+      <Enumeration quantity="TrackStructure">
+        <Item name="rigid" value="1" description="The paper's rigid rail under the wheel-rail Hertz spring (Eq. 13)"/>
+        <Item name="flexible" value="2" description="A lumped rail-pad-sleeper-foundation track under the moving wheel, stiffer over the sleepers than between them (parameters track.*; defaults: a ballasted line)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="WheelFlatShape">
@@ -1128,6 +1140,65 @@
     <ScalarVariable name="wheel.flatDepth" valueReference="88" causality="calculatedParameter" variability="fixed" initial="calculated" description="Depth of the wheel flat (0 without one)">
       <Real declaredType="Length" displayUnit="um"/>
     </ScalarVariable>
+    <!-- 232 -->
+    <ScalarVariable name="track.structure" valueReference="95" causality="parameter" variability="fixed" initial="exact" description="What carries the wheel: the paper's rigid rail, or a flexible track (rail, pads, sleepers and foundation as a lumped model under the moving wheel, with the sleepers' periodic support)">
+      <Enumeration declaredType="TrackStructure" start="1"/>
+    </ScalarVariable>
+    <!-- 233 -->
+    <ScalarVariable name="track.railMassPerLength" valueReference="96" causality="parameter" variability="fixed" initial="exact" description="Rail mass per length m' (flexible track; default a 60 kg/m rail)">
+      <Real quantity="MassPerLength" unit="kg/m" min="0" start="60"/>
+      <Annotations><Tool name="AxleBoxBearing"><Field minExclusive="true"/></Tool></Annotations>
+    </ScalarVariable>
+    <!-- 234 -->
+    <ScalarVariable name="track.railBendingStiffness" valueReference="97" causality="parameter" variability="fixed" initial="exact" description="Rail bending stiffness EI (flexible track; default E = 210 GPa, I = 3.217e-5 m4 of a 60 kg/m rail)">
+      <Real quantity="BendingStiffness" unit="N.m2" min="0" start="6756000"/>
+      <Annotations><Tool name="AxleBoxBearing"><Field minExclusive="true"/></Tool></Annotations>
+    </ScalarVariable>
+    <!-- 235 -->
+    <ScalarVariable name="track.sleeperSpacing" valueReference="98" causality="parameter" variability="fixed" initial="exact" description="Sleeper (rail seat) spacing l_s (flexible track): the sleeper-passing frequency is V/l_s">
+      <Real declaredType="Distance" min="0" max="2" start="0.6"/>
+      <Annotations><Tool name="AxleBoxBearing"><Field minExclusive="true"/></Tool></Annotations>
+    </ScalarVariable>
+    <!-- 236 -->
+    <ScalarVariable name="track.padStiffness" valueReference="99" causality="parameter" variability="fixed" initial="exact" description="Stiffness k_p of one rail pad (flexible track)">
+      <Real declaredType="Stiffness" min="0" start="2.25e8"/>
+      <Annotations><Tool name="AxleBoxBearing"><Field minExclusive="true"/></Tool></Annotations>
+    </ScalarVariable>
+    <!-- 237 -->
+    <ScalarVariable name="track.padDamping" valueReference="106" causality="parameter" variability="fixed" initial="exact" description="Damping c_p of one rail pad (flexible track; default: loss factor 0.25 at 50 Hz)">
+      <Real declaredType="Damping" min="0" start="179000"/>
+    </ScalarVariable>
+    <!-- 238 -->
+    <ScalarVariable name="track.sleeperMass" valueReference="107" causality="parameter" variability="fixed" initial="exact" description="Mass m_s of a sleeper per rail (half a sleeper; flexible track)">
+      <Real declaredType="Mass" min="0" start="170"/>
+      <Annotations><Tool name="AxleBoxBearing"><Field minExclusive="true"/></Tool></Annotations>
+    </ScalarVariable>
+    <!-- 239 -->
+    <ScalarVariable name="track.foundationStiffness" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="Stiffness k_f of the ballast and subgrade under one rail seat (flexible track)">
+      <Real declaredType="Stiffness" min="0" start="2e7"/>
+      <Annotations><Tool name="AxleBoxBearing"><Field minExclusive="true"/></Tool></Annotations>
+    </ScalarVariable>
+    <!-- 240 -->
+    <ScalarVariable name="track.foundationDamping" valueReference="109" causality="parameter" variability="fixed" initial="exact" description="Damping c_f of the ballast and subgrade under one rail seat (flexible track; default: loss factor 1 at 50 Hz)">
+      <Real declaredType="Damping" min="0" start="63700"/>
+    </ScalarVariable>
+    <!-- 241 -->
+    <ScalarVariable name="track.structureAsInteger" valueReference="116" causality="parameter" variability="fixed" initial="exact" description="track.structure as an Integer, for importers that cannot set Enumerations (libcosim, Ecos): 1 rigid, 2 flexible. The same setting: setting either sets both, reading either gives the last one set">
+      <Integer min="1" max="2" start="1"/>
+      <Annotations><Tool name="AxleBoxBearing"><Field sameAs="track.structure"/></Tool></Annotations>
+    </ScalarVariable>
+    <!-- 242 -->
+    <ScalarVariable name="track.staticStiffness" valueReference="117" causality="calculatedParameter" variability="fixed" initial="calculated" description="Mean static stiffness K of the flexible track under the wheel (0 on the rigid rail)">
+      <Real declaredType="Stiffness"/>
+    </ScalarVariable>
+    <!-- 243 -->
+    <ScalarVariable name="track.stiffnessVariation" valueReference="118" causality="calculatedParameter" variability="fixed" initial="calculated" description="Relative variation alpha of the flexible track's stiffness between over a sleeper and mid-span: K(x) = K (1 + alpha cos(2 pi x/l_s)) (0 on the rigid rail)">
+      <Real/>
+    </ScalarVariable>
+    <!-- 244 -->
+    <ScalarVariable name="track.railDeflection" valueReference="145" causality="output" variability="continuous" initial="calculated" description="Deflection of the rail under the wheel, downwards from the unloaded track (0 on the rigid rail)">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -1286,6 +1357,7 @@
       <Unknown index="218" dependencies="29"/>
       <Unknown index="219" dependencies="29"/>
       <Unknown index="230" dependencies=""/>
+      <Unknown index="244" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="23"/>
@@ -1459,6 +1531,9 @@
       <Unknown index="222"/>
       <Unknown index="230"/>
       <Unknown index="231"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -104,6 +104,11 @@ pub fn read(variable: Variable, view: &View<'_>) -> Result<Value, String> {
         V::WheelRailCreepCoefficient => real(derived()?.creep_coefficient),
         V::WheelFlatDepth => real(derived()?.wheel.map_or(0.0, |w| w.flat_depth())),
         V::WheelRadiusReduction => real(outputs()?.wheel_radius_reduction),
+        V::TrackStaticStiffness => {
+            real(derived()?.flexible_track.map_or(0.0, |t| t.mean_stiffness))
+        }
+        V::TrackStiffnessVariation => real(derived()?.flexible_track.map_or(0.0, |t| t.variation)),
+        V::TrackRailDeflection => real(outputs()?.rail_deflection),
 
         V::ShaftSpeed => real(i.shaft_speed),
         V::CarBodyLoad => real(i.car_body_load),
@@ -381,6 +386,9 @@ pub fn write(
         | V::WheelRailCreepCoefficient
         | V::WheelFlatDepth
         | V::WheelRadiusReduction
+        | V::TrackStaticStiffness
+        | V::TrackStiffnessVariation
+        | V::TrackRailDeflection
         | V::TrackIrregularityAtWheel
         | V::VehicleSpeed
         | V::Distance => return Err(WriteError::NotSettable),

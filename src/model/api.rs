@@ -7,7 +7,9 @@ use serde::{Deserialize, Serialize};
 use super::azimuth::AzimuthCache;
 use super::constants::Constants;
 use super::declared::Parameters;
-use super::derivatives::{Probe, Scratch, SubstepRhs, add_longitudinal_creep, derivatives};
+use super::derivatives::{
+    Probe, Scratch, SubstepRhs, add_flexible_track, add_longitudinal_creep, derivatives,
+};
 use super::derived::Derived;
 use super::error::ModelError;
 use super::frequencies::Frequencies;
@@ -17,7 +19,7 @@ use super::inputs::Inputs;
 use super::integrator::{Rk4Workspace, rk4_step};
 use super::layout::{
     DISTANCE, INNER_ANGLE, INNER_VY, INNER_VZ, INNER_Y, INNER_Z, OUTER_VY, OUTER_VZ, OUTER_Y,
-    OUTER_Z, RING_STATES,
+    OUTER_Z, RING_STATES, TRACK_STATES,
 };
 use super::parameters::MAX_ROLLERS;
 use super::sensor::{SENSOR_STATES, SensorChain};
@@ -70,6 +72,9 @@ pub struct Outputs {
     pub bearing_friction: PalmgrenTorque,
     /// How much the wheel's flat and polygon lower the wheel at the contact [m] (wheel.rs).
     pub wheel_radius_reduction: f64,
+    /// The rail's deflection under the wheel, down from the unloaded track [m] (0 on the rigid
+    /// rail; flexible_track.rs).
+    pub rail_deflection: f64,
     /// Normal load of roller k on the inner race [N] (0 beyond the roller count).
     pub roller_inner_load: [f64; MAX_ROLLERS],
     /// Normal load of roller k on the outer race [N].
@@ -319,9 +324,12 @@ impl Model {
         };
         rk4_step(state, h, work, rhs);
         self.rhs_evaluations += 4;
-        let (_, bracket) = self
-            .constants
-            .wheel_rail(&stage[2], &self.state, self.reference_z);
+        let (_, bracket) = self.constants.wheel_rail(
+            &stage[2],
+            &self.state,
+            self.constants
+                .wheel_reference(self.reference_z, &self.state),
+        );
         if bracket <= 0.0 {
             self.contact_loss_count += 1;
             self.contact_lost_in_last_step = true;
@@ -372,26 +380,23 @@ impl Model {
     pub fn outputs(&self) -> Outputs {
         let c = &self.constants;
         let n = c.layout.n;
-        let mut dy = [0.0f64; RING_STATES + 6 * MAX_ROLLERS + 2 + SENSOR_STATES];
+        let mut dy = [0.0f64; RING_STATES + 6 * MAX_ROLLERS + 2 + SENSOR_STATES + TRACK_STATES];
         let mut probe = Probe::default();
+        let reference_z = c.wheel_reference(self.reference_z, &self.state);
         derivatives(
             c,
             &self.inputs,
-            self.reference_z,
+            reference_z,
             &self.state,
             &mut dy[..c.layout.len()],
             &mut Scratch::new(),
             (None, Some(&mut probe)),
         );
         if let Some(creep) = &c.longitudinal_creep {
-            add_longitudinal_creep(
-                c,
-                creep,
-                &self.inputs,
-                self.reference_z,
-                &self.state,
-                &mut dy,
-            );
+            add_longitudinal_creep(c, creep, &self.inputs, reference_z, &self.state, &mut dy);
+        }
+        if let Some(track) = &c.flexible_track {
+            add_flexible_track(c, track, &self.inputs, reference_z, &self.state, &mut dy);
         }
         let y = &self.state;
         let p = &self.parameters;
@@ -423,6 +428,11 @@ impl Model {
             minimum_roller_gap: probe.minimum_roller_gap,
             bearing_radial_load,
             wheel_radius_reduction: c.wheel.map_or(0.0, |w| w.reduction(y[INNER_ANGLE])),
+            rail_deflection: if c.layout.track {
+                y[c.layout.track()]
+            } else {
+                0.0
+            },
             bearing_friction: PalmgrenTorque::new(
                 (p.friction_viscous_factor, p.friction_load_factor),
                 p.lubricant_viscosity,
@@ -459,7 +469,7 @@ impl Model {
         derivatives(
             c,
             &self.inputs,
-            self.reference_z,
+            c.wheel_reference(self.reference_z, &self.state),
             &self.state,
             &mut dy,
             &mut Scratch::new(),

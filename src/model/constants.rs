@@ -8,6 +8,7 @@ use super::declared::{ContactDampingModel, Parameters, WheelRailMode};
 use super::defects::Defects;
 use super::derived::Derived;
 use super::elementary;
+use super::flexible_track::FlexibleTrack;
 use super::inputs::Inputs;
 use super::layout::{DISTANCE, INNER_ANGLE, INNER_Z, RollerLayout};
 use super::sensor::SensorChain;
@@ -54,6 +55,12 @@ pub(super) struct Constants {
     pub wheel: Option<WheelOutOfRoundness>,
     /// The wheelset's longitudinal restraint by the rail (creep.rs), if switched on.
     pub longitudinal_creep: Option<LongitudinalCreep>,
+    /// The flexible track under the wheel (flexible_track.rs), if `track.structure` is flexible.
+    pub flexible_track: Option<FlexibleTrack>,
+    /// Where [`Constants::wheel_reference`] reads the rail's deflection, and its weight (1 on a
+    /// flexible track; 0 on the rigid rail, whose index 0 is then any state).
+    rail_index: usize,
+    rail_weight: f64,
 }
 
 impl Constants {
@@ -73,6 +80,22 @@ impl Constants {
             ),
             layout: RollerLayout {
                 n: parameters.roller_count,
+                track: derived.flexible_track.is_some(),
+            },
+            flexible_track: derived.flexible_track,
+            rail_index: if derived.flexible_track.is_some() {
+                RollerLayout {
+                    n: parameters.roller_count,
+                    track: true,
+                }
+                .track()
+            } else {
+                0
+            },
+            rail_weight: if derived.flexible_track.is_some() {
+                1.0
+            } else {
+                0.0
             },
             contact: ContactLaws::new(
                 derived.contact_stiffness,
@@ -128,6 +151,15 @@ impl Constants {
         (orbital, -self.pitch_radius * orbital / self.roller_radius)
     }
 
+    /// The height of the wheel's reference (the zero of the wheel–rail deflection) in state `y`:
+    /// `reference_z`, lowered with the rail's deflection w_r on a flexible track (its top is where
+    /// the wheel meets it). Without a branch: on the rigid rail it subtracts 0 × y[0], which
+    /// leaves `reference_z` as it is.
+    #[inline(always)]
+    pub fn wheel_reference(&self, reference_z: f64, y: &[f64]) -> f64 {
+        reference_z - self.rail_weight * y[self.rail_index]
+    }
+
     /// The bracket P0^(2/3) + (TI − (z_r − z_ref))/G of Eq. 13 [N^(2/3)]; contact when > 0.
     #[inline]
     pub fn wheel_rail_bracket(&self, irregularity: f64, inner_z: f64, reference_z: f64) -> f64 {
@@ -166,7 +198,8 @@ impl Constants {
         }
     }
 
-    /// Wheel–rail force P [N] and the Eq. 13 bracket (in external mode, the input force and
+    /// Wheel–rail force P [N] and the Eq. 13 bracket, `reference_z` from
+    /// [`Constants::wheel_reference`] (in external mode, the input force and
     /// that force^(2/3), so that "bracket ≤ 0" means contact lost in both modes).
     #[inline(always)]
     pub fn wheel_rail(&self, inputs: &Inputs, y: &[f64], reference_z: f64) -> (f64, f64) {

@@ -14,11 +14,12 @@ use super::creep::LongitudinalCreep;
 use super::defect_rows::{DefectRows, defect_rows};
 use super::defects::Defects;
 use super::elementary;
+use super::flexible_track::FlexibleTrack;
 use super::inputs::Inputs;
 use super::integrator::{RightHandSide, StageTime};
 use super::layout::{
     DISTANCE, INNER_ANGLE, INNER_VY, INNER_VZ, INNER_Y, INNER_Z, OUTER_VY, OUTER_VZ, OUTER_Y,
-    OUTER_Z, RING_STATES,
+    OUTER_Z, RING_STATES, TRACK_STATES,
 };
 use super::parameters::{GRAVITY, MAX_ROLLERS};
 use super::race_contacts::{ContactRows, RingKinematics, RollerRows, race_contacts};
@@ -44,17 +45,21 @@ impl RightHandSide for SubstepRhs<'_> {
             StageTime::Middle => &self.stage[1],
             StageTime::End => &self.stage[2],
         };
+        let reference_z = self.constants.wheel_reference(self.reference_z, y);
         derivatives(
             self.constants,
             inputs,
-            self.reference_z,
+            reference_z,
             y,
             dy,
             self.scratch,
             (Some(self.azimuths), None),
         );
         if let Some(creep) = &self.constants.longitudinal_creep {
-            add_longitudinal_creep(self.constants, creep, inputs, self.reference_z, y, dy);
+            add_longitudinal_creep(self.constants, creep, inputs, reference_z, y, dy);
+        }
+        if let Some(track) = &self.constants.flexible_track {
+            add_flexible_track(self.constants, track, inputs, reference_z, y, dy);
         }
     }
 }
@@ -76,6 +81,25 @@ pub(super) fn add_longitudinal_creep(
     let (_, bracket) = c.wheel_rail(inputs, y, reference_z);
     let (force, power) = creep.force(y[INNER_VY], inputs.shaft_speed * c.wheel_radius, bracket);
     dy[INNER_VY] += force / c.inner_mass;
+    dy[c.layout.dissipated()] += power;
+}
+
+/// Fills the flexible track's rates in `dy` (flexible_track.rs) under the wheel–rail force at
+/// state `y` (`reference_z` from `Constants::wheel_reference`, lowered with the rail), and adds its dampers' power to the dissipation. Apart from
+/// [`derivatives`] and not inlined, for the reason [`add_longitudinal_creep`] gives.
+#[inline(never)]
+pub(super) fn add_flexible_track(
+    c: &Constants,
+    track: &FlexibleTrack,
+    inputs: &Inputs,
+    reference_z: f64,
+    y: &[f64],
+    dy: &mut [f64],
+) {
+    let (force, _) = c.wheel_rail(inputs, y, reference_z);
+    let at = c.layout.track();
+    let (rates, power) = track.derivatives(force, y[DISTANCE], &y[at..at + TRACK_STATES]);
+    dy[at..at + TRACK_STATES].copy_from_slice(&rates);
     dy[c.layout.dissipated()] += power;
 }
 

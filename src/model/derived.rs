@@ -9,10 +9,11 @@ use serde::{Deserialize, Serialize};
 
 use super::creep::LongitudinalCreep;
 use super::declared::Parameter;
-use super::declared::{ContactDampingModel, Parameters};
+use super::declared::{ContactDampingModel, Parameters, TrackStructure};
 use super::defects::{DefectShape, Race, race_defect, roller_defect};
 use super::elementary::{self, pow};
 use super::error::ModelError;
+use super::flexible_track::{FlexibleTrack, TrackSupport};
 use super::parameters::{ACCURATE_FRACTION, GRAVITY, invalid};
 use super::sensor::SensorChain;
 use super::track::TrackSpec;
@@ -74,6 +75,8 @@ pub struct Derived {
     pub creep_coefficient: f64,
     /// The wheel's flat and polygon (wheel.rs), if it has any.
     pub wheel: Option<WheelOutOfRoundness>,
+    /// The flexible track under the wheel (flexible_track.rs), if `track.structure` is flexible.
+    pub flexible_track: Option<FlexibleTrack>,
 }
 
 /// Palmgren's line-contact stiffness K_c [N/m^(10/9)] for a roller of length `length` [m],
@@ -288,6 +291,19 @@ impl Parameters {
                     self.wheel_polygon_phase,
                 ),
             ),
+            flexible_track: (self.track_structure == TrackStructure::Flexible).then(|| {
+                FlexibleTrack::new(&TrackSupport {
+                    rail_mass_per_length: self.track_rail_mass_per_length,
+                    rail_bending_stiffness: self.track_rail_bending_stiffness,
+                    sleeper_spacing: self.track_sleeper_spacing,
+                    pad: (self.track_pad_stiffness, self.track_pad_damping),
+                    sleeper_mass: self.track_sleeper_mass,
+                    foundation: (
+                        self.track_foundation_stiffness,
+                        self.track_foundation_damping,
+                    ),
+                })
+            }),
             stable_substep,
             // The accuracy study measured the bearing's error; the sensor is accurate wherever
             // it is stable (its poles sit far below the contacts').

@@ -31,7 +31,7 @@ impl Model {
                 + (y[OUTER_Z] - self.inputs.frame_displacement[1]).powi(2));
         e += (c.outer_mass * GRAVITY + self.inputs.car_body_load) * y[OUTER_Z];
         e += c.inner_mass * GRAVITY * y[INNER_Z];
-        let bracket = c.wheel_rail_bracket(0.0, y[INNER_Z], self.reference_z);
+        let bracket = c.wheel_rail_bracket(0.0, y[INNER_Z], c.wheel_reference(self.reference_z, y));
         if bracket > 0.0 {
             e += 0.4 * c.wheel_rail_constant * bracket * bracket * bracket.sqrt();
         }

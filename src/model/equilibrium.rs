@@ -27,7 +27,9 @@ use super::elementary;
 use super::error::ModelError;
 use super::input_trajectory::InputDerivatives;
 use super::inputs::{Input, Inputs};
-use super::layout::{INNER_ANGLE, INNER_VZ, INNER_Y, INNER_Z, OUTER_VZ, OUTER_Y, OUTER_Z};
+use super::layout::{
+    DISTANCE, INNER_ANGLE, INNER_VZ, INNER_Y, INNER_Z, OUTER_VZ, OUTER_Y, OUTER_Z,
+};
 use super::parameters::{GRAVITY, MAX_ROLLERS};
 use super::track::TrackSource;
 
@@ -342,10 +344,22 @@ impl Model {
         let irregularity = c.rail_under_wheel(&inputs, 0.0, y[INNER_ANGLE]);
         self.reference_z = x[3] - irregularity
             + c.wheel_rail_constant * (elementary::pow(p0, 2.0 / 3.0) - c.static_load_two_thirds);
+        // A flexible track starts at rest under the same load, its rail lowered by w_r: the
+        // reference rises by w_r so that the bracket, which lowers it again (Constants::
+        // wheel_reference), is the same.
+        if let Some(track) = &c.flexible_track {
+            let at = l.track();
+            let rest = track.at_rest(p0, y[DISTANCE]);
+            y[at..at + rest.len()].copy_from_slice(&rest);
+            self.reference_z += rest[0];
+        }
         debug_assert!(
             c.wheel_rail_mode == WheelRailMode::External
-                || (wheel_rail_force(c.wheel_rail_bracket(irregularity, x[3], self.reference_z))
-                    - p0)
+                || (wheel_rail_force(c.wheel_rail_bracket(
+                    irregularity,
+                    x[3],
+                    c.wheel_reference(self.reference_z, y)
+                )) - p0)
                     .abs()
                     < 1e-6 * p0
         );

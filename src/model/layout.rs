@@ -19,6 +19,7 @@
 //! | 10 + 6N | work done by the shaft drive W [J] (accounting: Ẇ = M_drive ω_i) |
 //! | 10 + 6N + 1 | energy dissipated D [J] (contact damping, traction slip, support damper) |
 //! | 10 + 6N + 2 … + 13 | measurement chain (sensor.rs): per axis Y then Z, (x_k, ẋ_k) of its three sections |
+//! | 10 + 6N + 14 … + 17 | flexible track only (flexible_track.rs): w_r, ẇ_r, w_s, ẇ_s [m, m/s] |
 //!
 //! Ring states are absolute (inertial): displacements from the FMU's origin, where the support's
 //! frame sits at zero frame displacement. Roller states are relative to the outer ring (housing):
@@ -46,7 +47,13 @@ pub(super) const RING_STATES: usize = 10;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct RollerLayout {
     pub n: usize,
+    /// Whether the state carries the flexible track's [`TRACK_STATES`] states (at the end, so
+    /// that without them the layout is the rigid rail's).
+    pub track: bool,
 }
+
+/// States of the flexible track under the wheel: rail and sleeper deflections and their rates.
+pub(super) const TRACK_STATES: usize = 4;
 
 impl RollerLayout {
     pub fn radius(self, j: usize) -> usize {
@@ -83,7 +90,11 @@ impl RollerLayout {
     pub fn sensor(self) -> usize {
         RING_STATES + 6 * self.n + 2
     }
-    pub fn len(self) -> usize {
+    /// First of the [`TRACK_STATES`] states of the flexible track (if `track`).
+    pub fn track(self) -> usize {
         RING_STATES + 6 * self.n + 2 + SENSOR_STATES
+    }
+    pub fn len(self) -> usize {
+        self.track() + if self.track { TRACK_STATES } else { 0 }
     }
 }

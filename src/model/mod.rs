@@ -21,6 +21,7 @@ mod equilibrium;
 mod error;
 mod fastmath;
 mod fastmath_constants;
+mod flexible_track;
 mod frequencies;
 mod friction;
 mod input_trajectory;

@@ -6,7 +6,7 @@
 //! One unit system inside: SI, radians. Empirical formulas that are stated in mm and N in the
 //! literature (Palmgren, Zhai) convert at this edge, each with a test at a literature point.
 
-use super::declared::{Parameter, Parameters, WheelRailMode};
+use super::declared::{Parameter, Parameters, TrackStructure, WheelRailMode};
 use super::derived::Derived;
 use super::error::ModelError;
 use super::inputs::{Input, Inputs};
@@ -195,6 +195,24 @@ impl Parameters {
                      model's own Hertz contact, which the input wheelRailForce.input replaces \
                      (model the flat or polygon in the vehicle-track model that computes the \
                      force, or use {} = hertz)",
+                    Parameter::WheelRailMode,
+                    Parameter::WheelRailMode
+                ),
+            ));
+        }
+        if self.track_structure == TrackStructure::Flexible
+            && self.wheel_rail_mode == WheelRailMode::External
+        {
+            // The flexible track carries the wheel through the Hertz contact of Eq. 13, which an
+            // external wheel–rail force replaces: the track would silently do nothing.
+            return Err(invalid(
+                Parameter::TrackStructure,
+                TrackStructure::Flexible as i32 as f64,
+                format!(
+                    "(flexible) has no effect with {} = external: the track carries the wheel \
+                     through the model's own Hertz contact, which the input \
+                     wheelRailForce.input replaces (model the track in the vehicle-track model \
+                     that computes the force, or use {} = hertz)",
                     Parameter::WheelRailMode,
                     Parameter::WheelRailMode
                 ),

@@ -112,3 +112,6 @@ def test_the_surroundings_example_draws_its_figure(fmu_path, tmp_path, capsys):
     assert (tmp_path / "surroundings.png").stat().st_size > 10_000
     assert "strongest line 529.7 Hz, expected 20 f_w = 530.0 Hz" in printed
     assert "inner-ring a_y RMS 2.18 -> 0.61" in printed
+    assert "sleepers: strongest line 140.0 Hz (V/l_s = 138.9 Hz)" in printed
+    assert "wheel flat, rigid track: peak wheel-rail force 95 kN" in printed
+    assert "wheel flat, flexible track: peak wheel-rail force 149 kN" in printed

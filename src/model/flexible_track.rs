@@ -1,0 +1,277 @@
+//! The flexible track under the wheel (docs/model.md §4, "Flexible track"): the rail and its
+//! supports as a lumped two-layer model that moves with the wheel, in place of Eq. 13's rigid
+//! rail.
+//!
+//! The track is the rail (mass per length m′, bending stiffness EI) on rail seats at spacing
+//! l_s; each seat is a pad (k_p, c_p), a sleeper mass m_s (per rail) and its foundation, the
+//! ballast and subgrade in series (k_f, c_f). Under the moving wheel this becomes
+//!
+//! - m_r ẅ_r = P − s(x) n k_p (w_r − w_s) − n c_p (ẇ_r − ẇ_s)
+//! - m_s,e ẅ_s = s(x) n k_p (w_r − w_s) + n c_p (ẇ_r − ẇ_s) − s(x) n k_f w_s − n c_f ẇ_s
+//!
+//! with w the deflections (down) from the unloaded track and P the wheel–rail force of Eq. 13,
+//! whose bracket sees the rail's top lowered by w_r. The rail spreads the wheel's load over
+//! several seats: n = K̄ / k_seat, the mean static stiffness under the wheel over that of one
+//! seat (k_seat = k_p k_f / (k_p + k_f)), carries the load; m_r = m′ n l_s is the rail over
+//! those seats and m_s,e = n m_s their sleepers. This is Zimmermann's beam on an elastic
+//! foundation, for which n = 2 / (β l_s), β = (k_seat / (4 EI l_s))^(1/4) (Esveld, *Modern
+//! Railway Track*, 2001, §7), taken here from the discretely supported rail itself.
+//!
+//! The rail's periodic support: a wheel over a sleeper meets a stiffer track than at mid-span.
+//! The static stiffness K under the wheel is computed once from a discretely supported
+//! Euler–Bernoulli rail (exact beam elements, a seat spring at every support, free ends 12/β away) over a
+//! sleeper (K_s) and at mid-span (K_m); the track then varies as K(x) = K̄ (1 + α cos(2π x/l_s)),
+//! K̄ = (K_s + K_m)/2, α = (K_s − K_m)/(K_s + K_m), by scaling both springs by
+//! s(x) = 1 + α cos(2π x/l_s) (x = 0 over a sleeper). Moving at V, the wheel meets it at the
+//! sleeper-passing frequency V/l_s: a parametric excitation (Wu and Thompson, JSV 2004).
+//!
+//! The track's own weight is carried before the wheel arrives (w = 0 unloaded), so gravity
+//! does not enter; the dampers' power is dissipation. The stiffness's variation along x does
+//! work on the moving wheel that the prescribed forward motion supplies, so with this option the
+//! energy account is not closed (docs/model.md §11).
+
+use serde::{Deserialize, Serialize};
+
+use super::elementary;
+
+/// The track's parameters per rail seat, as track tables give them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackSupport {
+    /// Rail mass per length m′ [kg/m].
+    pub rail_mass_per_length: f64,
+    /// Rail bending stiffness EI [N·m²].
+    pub rail_bending_stiffness: f64,
+    /// Sleeper (rail seat) spacing l_s [m].
+    pub sleeper_spacing: f64,
+    /// Pad stiffness k_p [N/m] and damping c_p [N·s/m] of one seat.
+    pub pad: (f64, f64),
+    /// Sleeper mass per rail m_s [kg].
+    pub sleeper_mass: f64,
+    /// Foundation (ballast and subgrade in series) stiffness k_f [N/m] and damping c_f [N·s/m]
+    /// under one seat.
+    pub foundation: (f64, f64),
+}
+
+/// How far the discretely supported rail reaches either side of the wheel when K_s and K_m are
+/// computed, in units of Zimmermann's 1/β: the load's influence has decayed to e^(−12) there.
+const REACH: f64 = 12.0;
+
+/// The lumped track under the wheel (module docs), built once from [`TrackSupport`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FlexibleTrack {
+    /// Seats n that carry the wheel statically.
+    pub seats: f64,
+    /// Mean static stiffness K̄ under the wheel [N/m].
+    pub mean_stiffness: f64,
+    /// Relative stiffness variation α between over-sleeper and mid-span.
+    pub variation: f64,
+    rail_mass: f64,
+    sleeper_mass: f64,
+    pad_stiffness: f64,
+    pad_damping: f64,
+    foundation_stiffness: f64,
+    foundation_damping: f64,
+    /// 2π / l_s [rad/m].
+    wavenumber: f64,
+}
+
+impl FlexibleTrack {
+    pub fn new(support: &TrackSupport) -> FlexibleTrack {
+        let (k_p, c_p) = support.pad;
+        let (k_f, c_f) = support.foundation;
+        let seat = k_p * k_f / (k_p + k_f);
+        let over_sleeper = static_stiffness(support, seat, false);
+        let mid_span = static_stiffness(support, seat, true);
+        let mean_stiffness = 0.5 * (over_sleeper + mid_span);
+        let seats = mean_stiffness / seat;
+        FlexibleTrack {
+            seats,
+            mean_stiffness,
+            variation: (over_sleeper - mid_span) / (over_sleeper + mid_span),
+            rail_mass: support.rail_mass_per_length * seats * support.sleeper_spacing,
+            sleeper_mass: support.sleeper_mass * seats,
+            pad_stiffness: seats * k_p,
+            pad_damping: seats * c_p,
+            foundation_stiffness: seats * k_f,
+            foundation_damping: seats * c_f,
+            wavenumber: std::f64::consts::TAU / support.sleeper_spacing,
+        }
+    }
+
+    /// The springs' scale s(x) = 1 + α cos(2π x / l_s) at distance x.
+    #[inline]
+    fn scale(&self, distance: f64) -> f64 {
+        1.0 + self.variation * elementary::cos(self.wavenumber * distance)
+    }
+
+    /// Static stiffness K(x) = K̄ s(x) under the wheel at distance x [N/m].
+    pub fn stiffness_at(&self, distance: f64) -> f64 {
+        self.mean_stiffness * self.scale(distance)
+    }
+
+    /// The deflections [w_r, ẇ_r, w_s, ẇ_s] that carry the load `force` at rest at distance x.
+    pub fn at_rest(&self, force: f64, distance: f64) -> [f64; 4] {
+        let s = self.scale(distance);
+        let sleeper = force / (s * self.foundation_stiffness);
+        [
+            sleeper + force / (s * self.pad_stiffness),
+            0.0,
+            sleeper,
+            0.0,
+        ]
+    }
+
+    /// Rates of the track states `w` = [w_r, ẇ_r, w_s, ẇ_s] under the wheel–rail force
+    /// `force` at distance x, and the power the dampers dissipate [W].
+    #[inline]
+    pub fn derivatives(&self, force: f64, distance: f64, w: &[f64]) -> ([f64; 4], f64) {
+        let s = self.scale(distance);
+        let (pad_slip, sleeper_rate) = (w[1] - w[3], w[3]);
+        let pad = s * self.pad_stiffness * (w[0] - w[2]) + self.pad_damping * pad_slip;
+        let foundation = s * self.foundation_stiffness * w[2] + self.foundation_damping * w[3];
+        (
+            [
+                w[1],
+                (force - pad) / self.rail_mass,
+                w[3],
+                (pad - foundation) / self.sleeper_mass,
+            ],
+            self.pad_damping * pad_slip * pad_slip
+                + self.foundation_damping * sleeper_rate * sleeper_rate,
+        )
+    }
+}
+
+/// Static stiffness [N/m] of a discretely supported Euler–Bernoulli rail under a point load over
+/// a support (`mid_span` false) or midway between two: the bays within [`REACH`]/β either side
+/// (at least 30), two exact beam elements each (cubic shape functions are exact for a beam
+/// loaded at its nodes), a spring of stiffness `seat` under every support, free ends.
+fn static_stiffness(support: &TrackSupport, seat: f64, mid_span: bool) -> f64 {
+    let spacing = support.sleeper_spacing;
+    let ei = support.rail_bending_stiffness;
+    let beta = elementary::pow(seat / (4.0 * ei * spacing), 0.25);
+    let half_bays = ((REACH / (beta * spacing)) as usize).max(30);
+    let nodes = 4 * half_bays + 1;
+    let h = 0.5 * spacing;
+    let f = ei / (h * h * h);
+    let element = [
+        [12.0 * f, 6.0 * h * f, -12.0 * f, 6.0 * h * f],
+        [6.0 * h * f, 4.0 * h * h * f, -6.0 * h * f, 2.0 * h * h * f],
+        [-12.0 * f, -6.0 * h * f, 12.0 * f, -6.0 * h * f],
+        [6.0 * h * f, 2.0 * h * h * f, -6.0 * h * f, 4.0 * h * h * f],
+    ];
+    // The stiffness matrix as its upper band: band[i][k] = K[i][i + k], k ≤ 3 (each element
+    // couples the two DOFs, w and θ, of two neighbouring nodes).
+    let dofs = 2 * nodes;
+    let mut band = vec![[0.0f64; 4]; dofs];
+    for e in 0..nodes - 1 {
+        for a in 0..4 {
+            for b in a..4 {
+                band[2 * e + a][b - a] += element[a][b];
+            }
+        }
+    }
+    for node in (0..nodes).step_by(2) {
+        band[2 * node][0] += seat;
+    }
+    let loaded = 2 * (2 * half_bays + usize::from(mid_span));
+    let mut load = vec![0.0; dofs];
+    load[loaded] = 1.0;
+    1.0 / banded_cholesky_solve(&mut band, &mut load)[loaded]
+}
+
+/// Solves K x = f for a symmetric positive definite K given as its upper band (`band[i][k]` =
+/// K[i][i + k]), by the banded Cholesky factorization K = UᵀU (U overwrites `band`); returns x
+/// (in `f`'s storage).
+fn banded_cholesky_solve<'a>(band: &mut [[f64; 4]], f: &'a mut [f64]) -> &'a [f64] {
+    let n = band.len();
+    for i in 0..n {
+        for k in 0..4 {
+            let j = i + k;
+            if j >= n {
+                break;
+            }
+            let mut sum = band[i][k];
+            for m in j.saturating_sub(3)..i {
+                sum -= band[m][i - m] * band[m][j - m];
+            }
+            band[i][k] = if k == 0 { sum.sqrt() } else { sum / band[i][0] };
+        }
+    }
+    for i in 0..n {
+        let mut sum = f[i];
+        for m in i.saturating_sub(3)..i {
+            sum -= band[m][i - m] * f[m];
+        }
+        f[i] = sum / band[i][0];
+    }
+    for i in (0..n).rev() {
+        let mut sum = f[i];
+        for k in 1..4 {
+            if i + k < n {
+                sum -= band[i][k] * f[i + k];
+            }
+        }
+        f[i] = sum / band[i][0];
+    }
+    f
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ballasted() -> TrackSupport {
+        TrackSupport {
+            rail_mass_per_length: 60.0,
+            rail_bending_stiffness: 6.756e6,
+            sleeper_spacing: 0.6,
+            pad: (2.25e8, 1.79e5),
+            sleeper_mass: 170.0,
+            foundation: (2.0e7, 6.37e4),
+        }
+    }
+
+    /// Closely spaced soft seats are Zimmermann's continuous foundation: K = 2 k′/β with
+    /// k′ = k_seat/l_s, β = (k′/(4 EI))^(1/4), and no variation along the rail.
+    #[test]
+    fn close_seats_are_zimmermanns_foundation() {
+        let mut support = ballasted();
+        support.sleeper_spacing = 0.05;
+        support.pad = (1e9, 0.0);
+        support.foundation = (2e6, 0.0);
+        let track = FlexibleTrack::new(&support);
+        let seat: f64 = 1e9 * 2e6 / (1e9 + 2e6);
+        let modulus = seat / 0.05;
+        let beta = (modulus / (4.0 * 6.756e6_f64)).powf(0.25);
+        let zimmermann = 2.0 * modulus / beta;
+        assert!(
+            (track.mean_stiffness / zimmermann - 1.0).abs() < 1e-3,
+            "{} against {zimmermann}",
+            track.mean_stiffness
+        );
+        assert!(track.variation < 1e-4, "{}", track.variation);
+    }
+
+    /// The ballasted default: a track stiffer over a sleeper than between, the load spread over
+    /// about three seats, and the static deflection at rest carrying the load.
+    #[test]
+    fn ballasted_track_varies_and_carries_its_load() {
+        let track = FlexibleTrack::new(&ballasted());
+        assert!(
+            track.variation > 0.0 && track.variation < 0.2,
+            "{}",
+            track.variation
+        );
+        assert!(track.seats > 2.0 && track.seats < 5.0, "{}", track.seats);
+        let force = 64_000.0;
+        for distance in [0.0, 0.13, 0.3] {
+            let w = track.at_rest(force, distance);
+            assert!((force / w[0] / track.stiffness_at(distance) - 1.0).abs() < 1e-12);
+            let (rates, power) = track.derivatives(force, distance, &w);
+            assert!(rates.iter().all(|r| r.abs() < 1e-9), "{rates:?}");
+            assert_eq!(power, 0.0);
+        }
+        assert!(track.stiffness_at(0.0) > track.stiffness_at(0.3));
+    }
+}
