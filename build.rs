@@ -329,7 +329,9 @@ fn parse(
             causality: v.causality.clone(),
             variability: v.variability.clone(),
             value_type,
-            start: (!v.start.is_empty()).then(|| v.start.clone()),
+            // A String's start may be the empty string (`start=""`): a start value all the same.
+            start: (!v.start.is_empty() || (v.type_name == "String" && v.causality == "parameter"))
+                .then(|| v.start.clone()),
         });
     }
     let enumeration_items = model
@@ -476,7 +478,7 @@ fn start_literal(declared: &Declared) -> String {
             "false" | "0" => "Some(Value::Boolean(false))".into(),
             _ => bad(),
         },
-        _ => format!("Some(Value::String({start:?}))"),
+        _ => format!("Some(Value::String(std::borrow::Cow::Borrowed({start:?})))"),
     }
 }
 
@@ -645,7 +647,8 @@ fn generate(
 ///
 /// A parameter's Rust field is its FMI name in snake case (`outerRaceDefect.angularPosition` →
 /// `outer_race_defect_angular_position`), its type follows its FMI type (Real → `f64`, Boolean →
-/// `bool`, Enumeration → the enum generated from its `declaredType`, Integer → `i32`), and the
+/// `bool`, Enumeration → the enum generated from its `declaredType`, Integer → `i32`, String →
+/// an owned `String`, whose start may be empty), and the
 /// fields come in the XML's order: that order is the FMU state's, so a new parameter goes after
 /// the last one. This project's annotation, `<Annotations><Tool name="AxleBoxBearing"><Field
 /// .../></Tool></Annotations>`, says what the FMI attributes cannot:
@@ -687,6 +690,8 @@ mod parameter_code {
         Integer(&'static str),
         /// The generated enum of this name.
         Enumeration(String),
+        /// An owned `String` (FMI String).
+        String,
     }
 
     struct Field {
@@ -778,11 +783,7 @@ mod parameter_code {
                 ("Integer", Some("usize")) => Kind::Integer("usize"),
                 ("Integer", Some("u32")) => Kind::Integer("u32"),
                 ("Enumeration", None) => Kind::Enumeration(v.declared_type.clone()),
-                ("String", _) => fail(&format!(
-                    "parameter {}: String parameters are not supported yet (the getter returns \
-                     static strings)",
-                    v.name
-                )),
+                ("String", None) => Kind::String,
                 (t, Some(r)) => fail(&format!(
                     "parameter {}: type={r:?} is not a Rust type for an FMI {t} (Integer takes \
                      i32, usize or u32)",
@@ -790,7 +791,8 @@ mod parameter_code {
                 )),
                 (t, None) => fail(&format!("parameter {}: type {t} is not supported", v.name)),
             };
-            if v.start.is_empty() {
+            // A String's start may be empty (the XML's `start=""`).
+            if v.start.is_empty() && !matches!(kind, Kind::String) {
                 fail(&format!("parameter {} has no start value", v.name));
             }
             for (bound, text) in [("min", &v.min), ("max", &v.max)] {
@@ -822,6 +824,7 @@ mod parameter_code {
             Kind::Boolean => "bool".into(),
             Kind::Integer(t) => (*t).into(),
             Kind::Enumeration(name) => name.clone(),
+            Kind::String => "String".into(),
         }
     }
 
@@ -855,6 +858,8 @@ mod parameter_code {
                     .unwrap_or_else(|| bad());
                 format!("{type_name}::{}", camel_case(&item.name))
             }
+            Kind::String if field.start.is_empty() => "String::new()".into(),
+            Kind::String => format!("String::from({:?})", field.start),
         }
     }
 
@@ -1053,7 +1058,7 @@ mod parameter_code {
                 Kind::Real => format!("Some(self.{})", f.field),
                 Kind::Integer("usize") => format!("Some(self.{} as f64)", f.field),
                 Kind::Integer(_) => format!("Some(f64::from(self.{}))", f.field),
-                Kind::Boolean | Kind::Enumeration(_) => "None".into(),
+                Kind::Boolean | Kind::Enumeration(_) | Kind::String => "None".into(),
             };
             writeln!(code, "            Parameter::{} => {value},", f.variant).unwrap();
         }
@@ -1082,6 +1087,10 @@ mod parameter_code {
                 Kind::Integer("u32") => format!("Value::Integer(p.{} as i32)", f.field),
                 Kind::Integer(_) => format!("Value::Integer(p.{})", f.field),
                 Kind::Enumeration(_) => format!("Value::Integer(p.{} as i32)", f.field),
+                Kind::String => format!(
+                    "Value::String(std::borrow::Cow::Owned(p.{}.clone()))",
+                    f.field
+                ),
             };
             writeln!(code, "        Parameter::{} => {value},", f.variant).unwrap();
         }
@@ -1103,6 +1112,7 @@ mod parameter_code {
                 Kind::Enumeration(t) => {
                     format!("as_enumeration(name, value, crate::model::{t}::from_index, {t:?})?")
                 }
+                Kind::String => "as_string(value)?".to_string(),
             };
             writeln!(
                 code,

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AxleBoxBearing"
-  guid="{f9bafbb1-1e10-f0bb-522b-d8d453a9daa7}"
+  guid="{62c26fa7-92e5-8928-e160-87f8e84979b0}"
   description="Gupta-type dynamic model of a high-speed-train axle-box cylindrical roller bearing (rollers, rings, housing support, Hertzian wheel-rail contact). Frame: X shaft axis, Y horizontal, Z vertical up; azimuth from +Y towards +Z; load zone at the top."
   version="0.1.0"
   generationTool="AxleBoxBearing (hand-maintained XML; build.rs generates the Rust binding)"
@@ -151,6 +151,7 @@
         <Item name="germanLowDisturbance" value="2" description="Generated from the German high-speed low-disturbance spectrum (A_v = 4.032e-7 m rad)"/>
         <Item name="germanHighDisturbance" value="3" description="Generated from the German high-speed high-disturbance spectrum (A_v = 1.080e-6 m rad)"/>
         <Item name="external" value="4" description="Read from the input trackIrregularity"/>
+        <Item name="file" value="5" description="Measured: read from the text/CSV file track.file (distance, irregularity), interpolated at the distance travelled"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="WheelRailMode">
@@ -947,7 +948,7 @@
       <Annotations><Tool name="AxleBoxBearing"><Field type="usize"/></Tool></Annotations>
     </ScalarVariable>
     <!-- 186 -->
-    <ScalarVariable name="track.source" valueReference="60" causality="parameter" variability="fixed" initial="exact" description="Where the track irregularity TI comes from: none, a generated German spectrum, or the input trackIrregularity">
+    <ScalarVariable name="track.source" valueReference="60" causality="parameter" variability="fixed" initial="exact" description="Where the track irregularity TI comes from: none, a generated German spectrum, the input trackIrregularity, or a measured profile in the file track.file">
       <Enumeration declaredType="TrackSource" start="1"/>
     </ScalarVariable>
     <!-- 187 -->
@@ -1000,7 +1001,7 @@
       <Real declaredType="Angle"/>
     </ScalarVariable>
     <!-- 199 -->
-    <ScalarVariable name="track.standardDeviation" valueReference="66" causality="calculatedParameter" variability="fixed" initial="calculated" description="Standard deviation sqrt(sum S_v dOmega) of the generated track; 0 if none or external">
+    <ScalarVariable name="track.standardDeviation" valueReference="66" causality="calculatedParameter" variability="fixed" initial="calculated" description="Standard deviation of the track: sqrt(sum S_v dOmega) of a generated track; of a file track, over its length between its first and last point (trapezoidal rule on the samples); 0 if none or external">
       <Real declaredType="Length"/>
     </ScalarVariable>
     <!-- 200 -->
@@ -1050,8 +1051,8 @@
       <Real declaredType="Acceleration"/>
     </ScalarVariable>
     <!-- 211 -->
-    <ScalarVariable name="track.sourceAsInteger" valueReference="72" causality="parameter" variability="fixed" initial="exact" description="track.source as an Integer, for importers that cannot set Enumerations (libcosim, Ecos): 1 none, 2 germanLowDisturbance, 3 germanHighDisturbance, 4 external. The same setting: setting either sets both, reading either gives the last one set">
-      <Integer min="1" max="4" start="1"/>
+    <ScalarVariable name="track.sourceAsInteger" valueReference="72" causality="parameter" variability="fixed" initial="exact" description="track.source as an Integer, for importers that cannot set Enumerations (libcosim, Ecos): 1 none, 2 germanLowDisturbance, 3 germanHighDisturbance, 4 external, 5 file. The same setting: setting either sets both, reading either gives the last one set">
+      <Integer min="1" max="5" start="1"/>
       <Annotations><Tool name="AxleBoxBearing"><Field sameAs="track.source"/></Tool></Annotations>
     </ScalarVariable>
     <!-- 212 -->
@@ -1141,61 +1142,65 @@
       <Real declaredType="Length" displayUnit="um"/>
     </ScalarVariable>
     <!-- 232 -->
+    <ScalarVariable name="track.file" valueReference="89" causality="parameter" variability="fixed" initial="exact" description="Measured track for track.source = file: a text/CSV file of (distance [m], vertical irregularity [m], positive up), one point per line, separated by comma, semicolon, tab or spaces; blank lines and lines starting with # are skipped, and the first other line may be a header; distances strictly increasing, at least 4 points, |TI| &lt;= 0.1 m. An absolute path, a path relative to the process's working directory, or a file:// URI. Interpolated at distance by the natural cubic spline through the points (C2: the rail's acceleration V^2 z'' has no jumps); before the first point and beyond the last the end values hold. Read when the model is built (fmi2ExitInitializationMode); a bad file is refused there with its name, line and reason">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- 233 -->
     <ScalarVariable name="track.structure" valueReference="95" causality="parameter" variability="fixed" initial="exact" description="What carries the wheel: the paper's rigid rail, or a flexible track (rail, pads, sleepers and foundation as a lumped model under the moving wheel, with the sleepers' periodic support)">
       <Enumeration declaredType="TrackStructure" start="1"/>
     </ScalarVariable>
-    <!-- 233 -->
+    <!-- 234 -->
     <ScalarVariable name="track.railMassPerLength" valueReference="96" causality="parameter" variability="fixed" initial="exact" description="Rail mass per length m' (flexible track; default a 60 kg/m rail)">
       <Real quantity="MassPerLength" unit="kg/m" min="0" start="60"/>
       <Annotations><Tool name="AxleBoxBearing"><Field minExclusive="true"/></Tool></Annotations>
     </ScalarVariable>
-    <!-- 234 -->
+    <!-- 235 -->
     <ScalarVariable name="track.railBendingStiffness" valueReference="97" causality="parameter" variability="fixed" initial="exact" description="Rail bending stiffness EI (flexible track; default E = 210 GPa, I = 3.217e-5 m4 of a 60 kg/m rail)">
       <Real quantity="BendingStiffness" unit="N.m2" min="0" start="6756000"/>
       <Annotations><Tool name="AxleBoxBearing"><Field minExclusive="true"/></Tool></Annotations>
     </ScalarVariable>
-    <!-- 235 -->
+    <!-- 236 -->
     <ScalarVariable name="track.sleeperSpacing" valueReference="98" causality="parameter" variability="fixed" initial="exact" description="Sleeper (rail seat) spacing l_s (flexible track): the sleeper-passing frequency is V/l_s">
       <Real declaredType="Distance" min="0" max="2" start="0.6"/>
       <Annotations><Tool name="AxleBoxBearing"><Field minExclusive="true"/></Tool></Annotations>
     </ScalarVariable>
-    <!-- 236 -->
+    <!-- 237 -->
     <ScalarVariable name="track.padStiffness" valueReference="99" causality="parameter" variability="fixed" initial="exact" description="Stiffness k_p of one rail pad (flexible track)">
       <Real declaredType="Stiffness" min="0" start="2.25e8"/>
       <Annotations><Tool name="AxleBoxBearing"><Field minExclusive="true"/></Tool></Annotations>
     </ScalarVariable>
-    <!-- 237 -->
+    <!-- 238 -->
     <ScalarVariable name="track.padDamping" valueReference="106" causality="parameter" variability="fixed" initial="exact" description="Damping c_p of one rail pad (flexible track; default: loss factor 0.25 at 50 Hz)">
       <Real declaredType="Damping" min="0" start="179000"/>
     </ScalarVariable>
-    <!-- 238 -->
+    <!-- 239 -->
     <ScalarVariable name="track.sleeperMass" valueReference="107" causality="parameter" variability="fixed" initial="exact" description="Mass m_s of a sleeper per rail (half a sleeper; flexible track)">
       <Real declaredType="Mass" min="0" start="170"/>
       <Annotations><Tool name="AxleBoxBearing"><Field minExclusive="true"/></Tool></Annotations>
     </ScalarVariable>
-    <!-- 239 -->
+    <!-- 240 -->
     <ScalarVariable name="track.foundationStiffness" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="Stiffness k_f of the ballast and subgrade under one rail seat (flexible track)">
       <Real declaredType="Stiffness" min="0" start="2e7"/>
       <Annotations><Tool name="AxleBoxBearing"><Field minExclusive="true"/></Tool></Annotations>
     </ScalarVariable>
-    <!-- 240 -->
+    <!-- 241 -->
     <ScalarVariable name="track.foundationDamping" valueReference="109" causality="parameter" variability="fixed" initial="exact" description="Damping c_f of the ballast and subgrade under one rail seat (flexible track; default: loss factor 1 at 50 Hz)">
       <Real declaredType="Damping" min="0" start="63700"/>
     </ScalarVariable>
-    <!-- 241 -->
+    <!-- 242 -->
     <ScalarVariable name="track.structureAsInteger" valueReference="116" causality="parameter" variability="fixed" initial="exact" description="track.structure as an Integer, for importers that cannot set Enumerations (libcosim, Ecos): 1 rigid, 2 flexible. The same setting: setting either sets both, reading either gives the last one set">
       <Integer min="1" max="2" start="1"/>
       <Annotations><Tool name="AxleBoxBearing"><Field sameAs="track.structure"/></Tool></Annotations>
     </ScalarVariable>
-    <!-- 242 -->
+    <!-- 243 -->
     <ScalarVariable name="track.staticStiffness" valueReference="117" causality="calculatedParameter" variability="fixed" initial="calculated" description="Mean static stiffness K of the flexible track under the wheel (0 on the rigid rail)">
       <Real declaredType="Stiffness"/>
     </ScalarVariable>
-    <!-- 243 -->
+    <!-- 244 -->
     <ScalarVariable name="track.stiffnessVariation" valueReference="118" causality="calculatedParameter" variability="fixed" initial="calculated" description="Relative variation alpha of the flexible track's stiffness between over a sleeper and mid-span: K(x) = K (1 + alpha cos(2 pi x/l_s)) (0 on the rigid rail)">
       <Real/>
     </ScalarVariable>
-    <!-- 244 -->
+    <!-- 245 -->
     <ScalarVariable name="track.railDeflection" valueReference="145" causality="output" variability="continuous" initial="calculated" description="Deflection of the rail under the wheel, downwards from the unloaded track (0 on the rigid rail)">
       <Real declaredType="Length"/>
     </ScalarVariable>
@@ -1357,7 +1362,7 @@
       <Unknown index="218" dependencies="29"/>
       <Unknown index="219" dependencies="29"/>
       <Unknown index="230" dependencies=""/>
-      <Unknown index="244" dependencies=""/>
+      <Unknown index="245" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="23"/>
@@ -1531,9 +1536,9 @@
       <Unknown index="222"/>
       <Unknown index="230"/>
       <Unknown index="231"/>
-      <Unknown index="242"/>
       <Unknown index="243"/>
       <Unknown index="244"/>
+      <Unknown index="245"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -37,17 +37,19 @@ pub enum Variability {
     Continuous,
 }
 
-/// A value of one of the FMI base types (start values in the table).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A value of one of the FMI base types (start values in the table, values read and set). A
+/// String is borrowed in the static table (its start value) and owned when read from a
+/// parameter.
+#[derive(Clone, Debug, PartialEq)]
 pub enum Value {
     Real(f64),
     Integer(i32),
     Boolean(bool),
-    String(&'static str),
+    String(std::borrow::Cow<'static, str>),
 }
 
 /// One row of the generated variable table.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct VariableInfo {
     /// The FMI name, e.g. `outerRing.acceleration.z`.
     pub name: &'static str,

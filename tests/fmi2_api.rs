@@ -651,7 +651,7 @@ fn error_state_accepts_only_get_terminate_reset_free_and_state_restore() {
             assert!(value == FMI2_TRUE || value == FMI2_FALSE, "{value}");
             status
         }),
-        // No String variable is declared: an empty get passes the state check only.
+        // An empty get passes the state check only.
         ("fmi2GetString", Accepted, |f, _, _| unsafe {
             fmi2GetString(f.c, std::ptr::null(), 0, std::ptr::null_mut())
         }),
@@ -885,4 +885,50 @@ fn input_ranges_are_the_declared_min_and_max() {
         assert_eq!((declared.min, declared.max), input.range(), "{name}");
         assert_eq!(declared.unit, input.unit(), "{name}");
     }
+}
+
+/// `track.file`, the String parameter: fmi2SetString copies the string (the host's buffer may
+/// change afterwards), fmi2GetString returns it from memory the instance owns (valid after the
+/// host's copy is gone, until the next fmi2GetString), and a NULL string is refused with
+/// fmi2Error, naming its position and value reference, setting nothing of the call.
+#[test]
+fn the_string_parameter_is_copied_returned_and_null_is_refused() {
+    let fmu = Fmu::new();
+    fmu.setup(None);
+    fmu.enter();
+    let r = vr("track.file");
+    let read = |fmu: &Fmu| {
+        let mut value: Fmi2String = std::ptr::null();
+        assert_eq!(unsafe { fmi2GetString(fmu.c, &r, 1, &mut value) }, OK);
+        unsafe { std::ffi::CStr::from_ptr(value) }
+            .to_str()
+            .unwrap()
+            .to_owned()
+    };
+    assert_eq!(read(&fmu), "");
+    let mut buffer = b"/data/track.csv\0".to_vec();
+    let pointer = buffer.as_ptr().cast::<std::ffi::c_char>();
+    assert_eq!(unsafe { fmi2SetString(fmu.c, &r, 1, &pointer) }, OK);
+    buffer[1] = b'X';
+    drop(buffer);
+    let mut first: Fmi2String = std::ptr::null();
+    assert_eq!(unsafe { fmi2GetString(fmu.c, &r, 1, &mut first) }, OK);
+    // Still readable after another call that is not fmi2GetString.
+    assert_eq!(fmu.get_real("shaftSpeed").0, OK);
+    assert_eq!(
+        unsafe { std::ffi::CStr::from_ptr(first) }.to_str(),
+        Ok("/data/track.csv")
+    );
+    let references = [r, r];
+    let values = [c"/other.csv".as_ptr(), std::ptr::null()];
+    fmu.assert_refused(
+        unsafe { fmi2SetString(fmu.c, references.as_ptr(), 2, values.as_ptr()) },
+        &[
+            "fmi2SetString",
+            "value[1]",
+            &format!("value reference {r}"),
+            "is NULL",
+        ],
+    );
+    assert_eq!(read(&fmu), "/data/track.csv");
 }

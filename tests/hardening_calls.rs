@@ -1238,7 +1238,7 @@ fn every_parameter_rule_is_refused_at_exit_initialization() {
     for (name, value, rule, kept) in [
         ("rollerCount", -1, "must not be negative", 17),
         ("rollerDefect.roller", -3, "must not be negative", 1),
-        ("track.source", 5, "must be one of 1 (none)", 1),
+        ("track.source", 6, "must be one of 1 (none)", 1),
         ("track.source", 0, "must be one of 1 (none)", 1),
         (
             "wheelRail.mode",

@@ -16,7 +16,7 @@
 //! not freed under its own call).
 
 use std::cell::{Cell, UnsafeCell};
-use std::ffi::{CStr, c_char, c_int};
+use std::ffi::{CStr, CString, c_char, c_int};
 use std::mem::MaybeUninit;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -342,33 +342,39 @@ pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
 /// another variant is a bug, not a host error.
 trait HostValue: Copy {
     const TYPE: ValueType;
-    fn from_value(value: Value) -> Self;
-    fn to_value(self) -> Value;
+    /// The host's form of `value`. A C string is made here and pushed on `kept`, which the
+    /// instance holds until its next `fmi2GetString` (the returned pointer points into it).
+    fn from_value(value: Value, kept: &mut Vec<CString>) -> Self;
+    /// The value the host passed, or what is wrong with it (a NULL or non-UTF-8 string).
+    ///
+    /// # Safety
+    /// A C string is NULL or NUL-terminated (the module's contract).
+    unsafe fn to_value(self) -> Result<Value, &'static str>;
 }
 
 impl HostValue for Fmi2Real {
     const TYPE: ValueType = ValueType::Real;
-    fn from_value(value: Value) -> Self {
+    fn from_value(value: Value, _: &mut Vec<CString>) -> Self {
         match value {
             Value::Real(x) => x,
             other => unreachable!("a Real getter was handed {other:?}"),
         }
     }
-    fn to_value(self) -> Value {
-        Value::Real(self)
+    unsafe fn to_value(self) -> Result<Value, &'static str> {
+        Ok(Value::Real(self))
     }
 }
 
 impl HostValue for Fmi2Integer {
     const TYPE: ValueType = ValueType::Integer;
-    fn from_value(value: Value) -> Self {
+    fn from_value(value: Value, _: &mut Vec<CString>) -> Self {
         match value {
             Value::Integer(n) => n,
             other => unreachable!("an Integer getter was handed {other:?}"),
         }
     }
-    fn to_value(self) -> Value {
-        Value::Integer(self)
+    unsafe fn to_value(self) -> Result<Value, &'static str> {
+        Ok(Value::Integer(self))
     }
 }
 
@@ -379,26 +385,49 @@ struct HostBoolean(Fmi2Boolean);
 
 impl HostValue for HostBoolean {
     const TYPE: ValueType = ValueType::Boolean;
-    fn from_value(value: Value) -> Self {
+    fn from_value(value: Value, _: &mut Vec<CString>) -> Self {
         match value {
             Value::Boolean(b) => HostBoolean(if b { FMI2_TRUE } else { FMI2_FALSE }),
             other => unreachable!("a Boolean getter was handed {other:?}"),
         }
     }
-    fn to_value(self) -> Value {
-        Value::Boolean(self.0 != FMI2_FALSE)
+    unsafe fn to_value(self) -> Result<Value, &'static str> {
+        Ok(Value::Boolean(self.0 != FMI2_FALSE))
     }
 }
 
-/// There are no String variables: every value reference is refused before a value is read or
-/// written, so neither conversion is ever reached.
+/// A String parameter (`track.file`): fmi2SetString copies the host's string at once;
+/// fmi2GetString returns pointers to C strings the instance owns, valid until its next
+/// fmi2GetString or fmi2FreeInstance (FMI 2.0 §2.1.7 asks for validity until the next call).
 impl HostValue for Fmi2String {
     const TYPE: ValueType = ValueType::String;
-    fn from_value(value: Value) -> Self {
-        unreachable!("this FMU has no String variables, yet a String getter was handed {value:?}")
+    fn from_value(value: Value, kept: &mut Vec<CString>) -> Self {
+        let Value::String(text) = value else {
+            unreachable!("a String getter was handed {value:?}")
+        };
+        // A value set through fmi2SetString holds no NUL; one restored from a crafted FMU
+        // state might: it is cut there rather than refused.
+        let c_string = CString::new(text.into_owned()).unwrap_or_else(|error| {
+            let end = error.nul_position();
+            let mut bytes = error.into_vec();
+            bytes.truncate(end);
+            CString::new(bytes).expect("no NUL before the first NUL")
+        });
+        // The heap buffer does not move when the CString is moved into `kept`.
+        let pointer = c_string.as_ptr();
+        kept.push(c_string);
+        pointer
     }
-    fn to_value(self) -> Value {
-        unreachable!("this FMU has no String variables, yet a String value was to be set")
+    unsafe fn to_value(self) -> Result<Value, &'static str> {
+        if self.is_null() {
+            return Err("is NULL (a String value must be a NUL-terminated string)");
+        }
+        // SAFETY: by the contract above, a non-NULL pointer is NUL-terminated.
+        let text = unsafe { CStr::from_ptr(self) };
+        match text.to_str() {
+            Ok(text) => Ok(Value::String(text.to_owned().into())),
+            Err(_) => Err("is not UTF-8 text"),
+        }
     }
 }
 
@@ -421,9 +450,15 @@ unsafe fn get_values<T: HostValue>(
         let (Some(vr), Some(out)) = (vr, out) else {
             return Err(null_argument(function, "vr or value"));
         };
-        instance.get(function, T::TYPE, vr, |k, v| {
-            out[k].write(T::from_value(v));
-        })
+        let mut kept = Vec::new();
+        let result = instance.get(function, T::TYPE, vr, |k, v| {
+            out[k].write(T::from_value(v, &mut kept));
+        });
+        if T::TYPE == ValueType::String {
+            // Also after a refusal: the slots written before it point into `kept`.
+            instance.keep_returned_strings(kept);
+        }
+        result
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, function, body) }
@@ -448,7 +483,22 @@ unsafe fn set_values<T: HostValue>(
         let (Some(vr), Some(values)) = (vr, values) else {
             return Err(null_argument(function, "vr or value"));
         };
-        instance.set(function, T::TYPE, vr, |k| values[k].to_value())
+        let mut converted = Vec::with_capacity(values.len());
+        for (k, v) in values.iter().enumerate() {
+            // SAFETY: module contract: a string is NULL or NUL-terminated.
+            match unsafe { v.to_value() } {
+                Ok(value) => converted.push(value),
+                Err(what) => {
+                    return refuse(format!(
+                        "{}: refused, no value of this call is set: value[{k}] (value \
+                         reference {}) {what}",
+                        function.c_name(),
+                        vr[k]
+                    ));
+                }
+            }
+        }
+        instance.set(function, T::TYPE, vr, |k| converted[k].clone())
     };
     // SAFETY: `c` is NULL or a live instance (module contract).
     unsafe { guard(c, function, body) }

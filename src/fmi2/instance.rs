@@ -81,6 +81,9 @@ pub struct Instance {
     outputs: Option<Outputs>,
     /// Why the instance is in state Error: repeated by every call refused there.
     error_cause: Option<String>,
+    /// The C strings the last fmi2GetString returned: the host may read them until the next
+    /// fmi2GetString (or fmi2FreeInstance), so the instance owns them until then.
+    returned_strings: Vec<std::ffi::CString>,
 }
 
 /// `fmi2Instantiate`: `None` (NULL) after logging, if a logger exists, for a missing logger,
@@ -128,6 +131,7 @@ pub fn instantiate(arguments: InstantiateArguments) -> Option<Box<Instance>> {
         model: None,
         outputs: None,
         error_cause: None,
+        returned_strings: Vec::new(),
     };
     instance.apply_start_values();
     let choice = Isa::of_process();
@@ -232,9 +236,9 @@ impl Instance {
         self.input_derivatives = InputDerivatives::default();
         self.input_history = None;
         for info in interface::VARIABLES {
-            if let Some(start) = info.start {
+            if let Some(start) = &info.start {
                 // Start values are part of the contract: a refusal here is a bug in the XML.
-                variables::write(info, start, &mut self.parameters, &mut self.inputs)
+                variables::write(info, start.clone(), &mut self.parameters, &mut self.inputs)
                     .unwrap_or_else(|e| panic!("start value of {} refused: {e:?}", info.name));
             }
         }
@@ -496,6 +500,11 @@ impl Instance {
             return Ok(Fmi2Status::Warning);
         }
         Ok(Fmi2Status::Ok)
+    }
+
+    /// Holds the C strings an fmi2GetString returned, freeing those of the one before.
+    pub fn keep_returned_strings(&mut self, strings: Vec<std::ffi::CString>) {
+        self.returned_strings = strings;
     }
 
     /// [`Instance::ensure_outputs`] for `info` in a get: `Ok(false)` when the outputs are
@@ -942,16 +951,16 @@ fn replaced_parameters(current: &Parameters, restored: &Parameters) -> Vec<Strin
         .filter_map(|info| {
             let before = variables::read(info.variable, &view(current)).ok()?;
             let after = variables::read(info.variable, &view(restored)).ok()?;
-            let differ = match (before, after) {
+            let differ = match (&before, &after) {
                 (Value::Real(a), Value::Real(b)) => a.to_bits() != b.to_bits(),
                 (a, b) => a != b,
             };
-            differ.then(|| format!("{} {} -> {}", info.name, show(before), show(after)))
+            differ.then(|| format!("{} {} -> {}", info.name, show(&before), show(&after)))
         })
         .collect()
 }
 
-fn show(value: Value) -> String {
+fn show(value: &Value) -> String {
     match value {
         Value::Real(x) => format!("{x}"),
         Value::Integer(n) => format!("{n}"),

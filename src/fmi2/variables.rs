@@ -197,6 +197,13 @@ fn as_count(name: &'static str, value: Value) -> Result<usize, WriteError> {
         .map_err(|_| WriteError::Refused(invalid_parameter(name, n, "must not be negative")))
 }
 
+fn as_string(value: Value) -> Result<String, WriteError> {
+    match value {
+        Value::String(text) => Ok(text.into_owned()),
+        _ => Err(WriteError::WrongType),
+    }
+}
+
 fn as_integer(value: Value) -> Result<i32, WriteError> {
     match value {
         Value::Integer(n) => Ok(n),
@@ -403,7 +410,7 @@ pub fn not_computable(value_type: ValueType) -> Value {
         ValueType::Real => Value::Real(f64::NAN),
         ValueType::Integer => Value::Integer(0),
         ValueType::Boolean => Value::Boolean(false),
-        ValueType::String => Value::String(""),
+        ValueType::String => Value::String(std::borrow::Cow::Borrowed("")),
     }
 }
 
@@ -495,10 +502,10 @@ mod tests {
         for info in crate::interface::VARIABLES {
             let settable = matches!(info.causality, Causality::Parameter | Causality::Input);
             assert_eq!(info.start.is_some(), settable, "{}: start value", info.name);
-            let Some(start) = info.start else { continue };
+            let Some(start) = &info.start else { continue };
             let default =
                 read(info.variable, &view).unwrap_or_else(|e| panic!("{}: {e}", info.name));
-            let same = match (default, start) {
+            let same = match (&default, start) {
                 (Value::Real(a), Value::Real(b)) => a.to_bits() == b.to_bits(),
                 (a, b) => a == b,
             };

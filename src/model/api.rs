@@ -23,6 +23,7 @@ use super::layout::{
 };
 use super::parameters::MAX_ROLLERS;
 use super::sensor::{SENSOR_STATES, SensorChain};
+use super::track::TrackTable;
 
 /// Motion of a ring centre in (y, z): displacement [m], velocity [m/s], acceleration [m/s²].
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -143,8 +144,7 @@ impl Model {
         derivatives: &InputDerivatives,
     ) -> Result<Model, ModelError> {
         inputs.validate()?;
-        let derived = parameters.derive(inputs.car_body_load)?;
-        let constants = Constants::new(&parameters, &derived);
+        let (derived, constants) = build(&parameters, inputs.car_body_load)?;
         let len = constants.layout.len();
         let mut model = Model {
             parameters,
@@ -499,9 +499,8 @@ impl Model {
     /// are checked (parameters valid, state of the right length for them and finite) since
     /// they may come from a file.
     pub fn restore(parameters: Parameters, snapshot: ModelSnapshot) -> Result<Model, ModelError> {
-        let derived = parameters.derive(snapshot.initial_car_body_load)?;
+        let (derived, constants) = build(&parameters, snapshot.initial_car_body_load)?;
         snapshot.inputs.validate()?;
-        let constants = Constants::new(&parameters, &derived);
         let len = constants.layout.len();
         if snapshot.state.len() != len
             || snapshot.state.iter().any(|v| !v.is_finite())
@@ -532,4 +531,17 @@ impl Model {
             backup: vec![0.0; len],
         })
     }
+}
+
+/// The derived quantities and the constants of `parameters` at the car-body load
+/// `car_body_load` of initialization, with the track profile (a file track is read here, and
+/// its standard deviation is the one reported).
+fn build(parameters: &Parameters, car_body_load: f64) -> Result<(Derived, Constants), ModelError> {
+    let mut derived = parameters.derive(car_body_load)?;
+    let track = parameters.track_table(&derived)?;
+    if let Some(TrackTable::Measured(measured)) = &track {
+        derived.track_standard_deviation = measured.standard_deviation();
+    }
+    let constants = Constants::new(parameters, &derived, track);
+    Ok((derived, constants))
 }

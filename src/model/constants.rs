@@ -12,7 +12,7 @@ use super::flexible_track::FlexibleTrack;
 use super::inputs::Inputs;
 use super::layout::{DISTANCE, INNER_ANGLE, INNER_Z, RollerLayout};
 use super::sensor::SensorChain;
-use super::track::{TrackProfile, TrackSource};
+use super::track::{TrackSource, TrackTable};
 use super::wheel::WheelOutOfRoundness;
 
 /// Constants of the equations of motion, computed once from parameters and derived values.
@@ -46,8 +46,9 @@ pub(super) struct Constants {
     pub defects: Defects,
     pub wheel_radius: f64,
     pub track_source: TrackSource,
-    /// The generated profile when the track source is a spectrum.
-    pub track: Option<TrackProfile>,
+    /// The generated profile when the track source is a spectrum, the measured one when it is
+    /// a file.
+    pub track: Option<TrackTable>,
     pub wheel_rail_mode: WheelRailMode,
     /// The accelerometer and anti-alias filter on the housing acceleration.
     pub sensor: SensorChain,
@@ -64,11 +65,13 @@ pub(super) struct Constants {
 }
 
 impl Constants {
-    pub fn new(parameters: &Parameters, derived: &Derived) -> Constants {
+    /// The constants of `parameters` with the track profile `track` (generated or read by
+    /// [`Parameters::track_table`]).
+    pub fn new(parameters: &Parameters, derived: &Derived, track: Option<TrackTable>) -> Constants {
         Constants {
             wheel_radius: parameters.wheel_radius,
             track_source: parameters.track_source,
-            track: parameters.track_profile(derived),
+            track,
             wheel_rail_mode: parameters.wheel_rail_mode,
             wheel: derived.wheel,
             longitudinal_creep: parameters
@@ -189,7 +192,7 @@ impl Constants {
         }
     }
 
-    /// Rate dTI/dt = V dz/dx of a generated track under the wheel [m/s]; 0 otherwise (an
+    /// Rate dTI/dt = V dz/dx of a generated or file track under the wheel [m/s]; 0 otherwise (an
     /// external profile's rate comes from the master: `Inputs::track_irregularity_slopes`).
     pub fn track_rate(&self, inputs: &Inputs, distance: f64) -> f64 {
         match (self.track_source, &self.track) {

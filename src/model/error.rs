@@ -21,6 +21,14 @@ pub enum ModelError {
         value: f64,
         rule: String,
     },
+    /// The measured-track file a String parameter names (`track.file`) cannot be used: its name
+    /// as given, the 1-based line (none for the file as a whole) and the reason.
+    InvalidFile {
+        parameter: Parameter,
+        name: String,
+        line: Option<usize>,
+        reason: String,
+    },
     /// A saved model state does not fit the parameters it is restored with.
     InvalidSnapshot { rule: String },
     /// The quasi-static equilibrium solve at the end of initialization did not converge.
@@ -41,6 +49,18 @@ impl fmt::Display for ModelError {
             ModelError::InvalidInput { input, value, rule } => {
                 write!(f, "invalid input ({input}) = {value}: {rule}")
             }
+            ModelError::InvalidFile {
+                parameter,
+                name,
+                line: Some(line),
+                reason,
+            } => write!(f, "{parameter} {name:?}, line {line}: {reason}"),
+            ModelError::InvalidFile {
+                parameter,
+                name,
+                line: None,
+                reason,
+            } => write!(f, "{parameter} {name:?} {reason}"),
             ModelError::InvalidSnapshot { rule } => write!(f, "invalid model state: {rule}"),
             ModelError::EquilibriumFailed {
                 iterations,

@@ -33,6 +33,7 @@ mod race_contacts;
 mod roller_passes;
 mod sensor;
 mod track;
+mod track_file;
 mod wheel;
 
 pub use api::{Model, ModelSnapshot, Outputs, RingMotion, RollerState};
@@ -48,5 +49,7 @@ pub use input_trajectory::{InputDerivatives, InputHistory, MAX_INPUT_DERIVATIVE_
 pub use inputs::{INPUT_COUNT, INPUT_RANGES, Input, Inputs};
 pub use parameters::{MAX_ROLLERS, range_rule};
 pub use sensor::{SENSOR_STATES, SensorChain};
-pub use track::{A_V_HIGH, A_V_LOW, TrackProfile, TrackSpec, german_vertical_psd};
+pub use track::{
+    A_V_HIGH, A_V_LOW, MeasuredTrack, TrackProfile, TrackSpec, TrackTable, german_vertical_psd,
+};
 pub use wheel::WheelOutOfRoundness;

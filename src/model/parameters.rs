@@ -10,7 +10,9 @@ use super::declared::{Parameter, Parameters, TrackStructure, WheelRailMode};
 use super::derived::Derived;
 use super::error::ModelError;
 use super::inputs::{Input, Inputs};
-use super::track::{MAX_TRACK_SAMPLES, TrackProfile, TrackSpec};
+use super::track::{
+    MAX_TRACK_SAMPLES, MeasuredTrack, TrackProfile, TrackSource, TrackSpec, TrackTable,
+};
 
 /// The largest roller count the interface supports (`roller[k].*` outputs exist for k = 1..=40).
 pub const MAX_ROLLERS: usize = 40;
@@ -282,7 +284,37 @@ impl Parameters {
                 format!("no spectral line of a {length} m track lies in [{min}, {max}] m"),
             ));
         }
+        if self.track_source == TrackSource::File && self.track_file.trim().is_empty() {
+            return Err(ModelError::InvalidFile {
+                parameter: Parameter::TrackFile,
+                name: self.track_file.clone(),
+                line: None,
+                reason: format!(
+                    "names no file: {} = file needs the name of a file of (distance, \
+                     irregularity)",
+                    Parameter::TrackSource
+                ),
+            });
+        }
         Ok(())
+    }
+
+    /// The profile the wheel reads: the generated one, or the file's (read now: a bad file is
+    /// refused here, with its name, line and reason); `None` for no track or an external one.
+    /// The file is read each time a model is built (also when an FMU state is restored: the
+    /// state holds the file's name, not its points).
+    pub fn track_table(&self, derived: &Derived) -> Result<Option<TrackTable>, ModelError> {
+        if self.track_source == TrackSource::File {
+            let track =
+                MeasuredTrack::read(&self.track_file).map_err(|error| ModelError::InvalidFile {
+                    parameter: Parameter::TrackFile,
+                    name: self.track_file.clone(),
+                    line: error.line,
+                    reason: error.reason,
+                })?;
+            return Ok(Some(TrackTable::Measured(track)));
+        }
+        Ok(self.track_profile(derived).map(TrackTable::Generated))
     }
 
     /// The generated track profile, if any (deterministic in the parameters).

@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 
 pub use super::declared::TrackSource;
 use super::elementary;
+pub use super::track_file::MeasuredTrack;
 
 /// Cut-off spatial frequency Ω_c of Eq. 25 [rad/m].
 pub const OMEGA_C: f64 = 0.8246;
@@ -79,6 +80,33 @@ impl TrackSpec {
         self.band()
             .map(|k| german_vertical_psd(k as f64 * d_omega, self.roughness) * d_omega)
             .sum()
+    }
+}
+
+/// The profile the wheel reads when the track is not external: generated or measured.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TrackTable {
+    Generated(TrackProfile),
+    Measured(MeasuredTrack),
+}
+
+impl TrackTable {
+    /// z at distance `x` [m].
+    #[inline(always)]
+    pub fn at(&self, x: f64) -> f64 {
+        match self {
+            TrackTable::Generated(profile) => profile.at(x),
+            TrackTable::Measured(profile) => profile.at(x),
+        }
+    }
+
+    /// dz/dx at distance `x` [-].
+    #[inline(always)]
+    pub fn slope(&self, x: f64) -> f64 {
+        match self {
+            TrackTable::Generated(profile) => profile.slope(x),
+            TrackTable::Measured(profile) => profile.slope(x),
+        }
     }
 }
 

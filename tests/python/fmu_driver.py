@@ -96,8 +96,8 @@ def in_initialization_mode(unzipdir, model_description, values, log=None):
         slave.setupExperiment(startTime=0.0)
         slave.enterInitializationMode()
         for name, value in values.items():
-            setter = {"Real": slave.setReal, "Boolean": slave.setBoolean}.get(
-                types[name], slave.setInteger)
+            setter = {"Real": slave.setReal, "Boolean": slave.setBoolean,
+                      "String": slave.setString}.get(types[name], slave.setInteger)
             setter([vr[name]], [value])
     except Exception:
         slave.freeInstance()
