@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AxleBoxBearing"
-  guid="{62c26fa7-92e5-8928-e160-87f8e84979b0}"
+  guid="{4443b86b-cafa-930a-7111-a4866e8d3d79}"
   description="Gupta-type dynamic model of a high-speed-train axle-box cylindrical roller bearing (rollers, rings, housing support, Hertzian wheel-rail contact). Frame: X shaft axis, Y horizontal, Z vertical up; azimuth from +Y towards +Z; load zone at the top."
   version="0.1.0"
   generationTool="AxleBoxBearing (hand-maintained XML; build.rs generates the Rust binding)"
@@ -1193,11 +1193,11 @@
       <Annotations><Tool name="AxleBoxBearing"><Field sameAs="track.structure"/></Tool></Annotations>
     </ScalarVariable>
     <!-- 243 -->
-    <ScalarVariable name="track.staticStiffness" valueReference="117" causality="calculatedParameter" variability="fixed" initial="calculated" description="Mean static stiffness K of the flexible track under the wheel (0 on the rigid rail)">
+    <ScalarVariable name="track.staticStiffness" valueReference="117" causality="calculatedParameter" variability="fixed" initial="calculated" description="Mean static stiffness of the flexible track under the wheel, over a sleeper bay (0 on the rigid rail)">
       <Real declaredType="Stiffness"/>
     </ScalarVariable>
     <!-- 244 -->
-    <ScalarVariable name="track.stiffnessVariation" valueReference="118" causality="calculatedParameter" variability="fixed" initial="calculated" description="Relative variation alpha of the flexible track's stiffness between over a sleeper and mid-span: K(x) = K (1 + alpha cos(2 pi x/l_s)) (0 on the rigid rail)">
+    <ScalarVariable name="track.stiffnessVariation" valueReference="118" causality="calculatedParameter" variability="fixed" initial="calculated" description="Relative variation (K_s - K_m)/(K_s + K_m) of the flexible track's static stiffness under the wheel between over a sleeper (K_s) and mid-span (K_m) (0 on the rigid rail)">
       <Real/>
     </ScalarVariable>
     <!-- 245 -->

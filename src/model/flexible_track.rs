@@ -18,12 +18,12 @@
 //! Railway Track*, 2001, §7), taken here from the discretely supported rail itself.
 //!
 //! The rail's periodic support: a wheel over a sleeper meets a stiffer track than at mid-span.
-//! The static stiffness K under the wheel is computed once from a discretely supported
-//! Euler–Bernoulli rail (exact beam elements, a seat spring at every support, free ends 12/β away) over a
-//! sleeper (K_s) and at mid-span (K_m); the track then varies as K(x) = K̄ (1 + α cos(2π x/l_s)),
-//! K̄ = (K_s + K_m)/2, α = (K_s − K_m)/(K_s + K_m), by scaling both springs by
-//! s(x) = 1 + α cos(2π x/l_s) (x = 0 over a sleeper). Moving at V, the wheel meets it at the
-//! sleeper-passing frequency V/l_s: a parametric excitation (Wu and Thompson, JSV 2004).
+//! The static stiffness K(x) under the wheel is computed once from a discretely supported
+//! Euler–Bernoulli rail (exact beam elements, a seat spring at every support, free ends 12/β
+//! away), loaded at nine points from over a sleeper to mid-span; K̄ is its mean and both springs
+//! are scaled by s(x) = 1 + Σ_k a_k cos(2πk x/l_s), its first three cosine harmonics relative to
+//! K̄ (x = 0 over a sleeper). Moving at V, the wheel meets it at the sleeper-passing frequency
+//! V/l_s and its harmonics: a parametric excitation (Wu and Thompson, JSV 2004).
 //!
 //! The track's own weight is carried before the wheel arrives (w = 0 unloaded), so gravity
 //! does not enter; the dampers' power is dissipation. The stiffness's variation along x does
@@ -63,8 +63,10 @@ pub struct FlexibleTrack {
     pub seats: f64,
     /// Mean static stiffness K̄ under the wheel [N/m].
     pub mean_stiffness: f64,
-    /// Relative stiffness variation α between over-sleeper and mid-span.
+    /// Relative stiffness variation (K_s − K_m)/(K_s + K_m) between over a sleeper and mid-span.
     pub variation: f64,
+    /// The profile's cosine harmonics relative to K̄: K(x) = K̄ (1 + Σ_k a_k cos(2πk x/l_s)).
+    harmonics: [f64; HARMONICS],
     rail_mass: f64,
     sleeper_mass: f64,
     pad_stiffness: f64,
@@ -80,14 +82,32 @@ impl FlexibleTrack {
         let (k_p, c_p) = support.pad;
         let (k_f, c_f) = support.foundation;
         let seat = k_p * k_f / (k_p + k_f);
-        let over_sleeper = static_stiffness(support, seat, false);
-        let mid_span = static_stiffness(support, seat, true);
-        let mean_stiffness = 0.5 * (over_sleeper + mid_span);
+        let profile = static_stiffness_profile(support, seat);
+        let (over_sleeper, mid_span) = (profile[0], profile[PROFILE_INTERVALS]);
+        // Cosine series of the even, l_s-periodic profile from its samples over half a period
+        // (trapezoidal rule, exact for the harmonics the samples resolve).
+        let m = PROFILE_INTERVALS as f64;
+        let coefficient = |k: usize| {
+            let mut sum = 0.0;
+            for (j, value) in profile.iter().enumerate() {
+                let weight = if j == 0 || j == PROFILE_INTERVALS {
+                    0.5
+                } else {
+                    1.0
+                };
+                let angle = std::f64::consts::PI * (k * j) as f64 / m;
+                sum += weight * value * elementary::cos(angle);
+            }
+            sum / m
+        };
+        let mean_stiffness = coefficient(0);
+        let harmonics = std::array::from_fn(|k| 2.0 * coefficient(k + 1) / mean_stiffness);
         let seats = mean_stiffness / seat;
         FlexibleTrack {
             seats,
             mean_stiffness,
             variation: (over_sleeper - mid_span) / (over_sleeper + mid_span),
+            harmonics,
             rail_mass: support.rail_mass_per_length * seats * support.sleeper_spacing,
             sleeper_mass: support.sleeper_mass * seats,
             pad_stiffness: seats * k_p,
@@ -98,10 +118,18 @@ impl FlexibleTrack {
         }
     }
 
-    /// The springs' scale s(x) = 1 + α cos(2π x / l_s) at distance x.
+    /// The springs' scale s(x) = 1 + Σ_k a_k cos(2πk x/l_s) at distance x, the harmonics from
+    /// one cosine by Chebyshev's recurrence cos kθ = 2 cos θ cos (k−1)θ − cos (k−2)θ.
     #[inline]
     fn scale(&self, distance: f64) -> f64 {
-        1.0 + self.variation * elementary::cos(self.wavenumber * distance)
+        let c = elementary::cos(self.wavenumber * distance);
+        let (mut previous, mut current) = (1.0, c);
+        let mut scale = 1.0;
+        for a in self.harmonics {
+            scale += a * current;
+            (previous, current) = (current, 2.0 * c * current - previous);
+        }
+        scale
     }
 
     /// Static stiffness K(x) = K̄ s(x) under the wheel at distance x [N/m].
@@ -142,17 +170,24 @@ impl FlexibleTrack {
     }
 }
 
-/// Static stiffness [N/m] of a discretely supported Euler–Bernoulli rail under a point load over
-/// a support (`mid_span` false) or midway between two: the bays within [`REACH`]/β either side
-/// (at least 30), two exact beam elements each (cubic shape functions are exact for a beam
-/// loaded at its nodes), a spring of stiffness `seat` under every support, free ends.
-fn static_stiffness(support: &TrackSupport, seat: f64, mid_span: bool) -> f64 {
+/// Intervals over half a bay at which the static stiffness profile is sampled.
+const PROFILE_INTERVALS: usize = 8;
+/// Harmonics of the sleeper-passing frequency kept in the stiffness profile.
+const HARMONICS: usize = 3;
+
+/// Static stiffness [N/m] of a discretely supported Euler–Bernoulli rail under a point load at
+/// j/(2·PROFILE_INTERVALS) of a bay from a support, j = 0 (over it) … PROFILE_INTERVALS
+/// (mid-span): the bays within [`REACH`]/β either side (at least 30), 2·PROFILE_INTERVALS exact
+/// beam elements each (cubic shape functions are exact for a beam loaded at its nodes), a spring
+/// of stiffness `seat` under every support, free ends; one factorization, one solve per point.
+fn static_stiffness_profile(support: &TrackSupport, seat: f64) -> [f64; PROFILE_INTERVALS + 1] {
     let spacing = support.sleeper_spacing;
     let ei = support.rail_bending_stiffness;
     let beta = elementary::pow(seat / (4.0 * ei * spacing), 0.25);
     let half_bays = ((REACH / (beta * spacing)) as usize).max(30);
-    let nodes = 4 * half_bays + 1;
-    let h = 0.5 * spacing;
+    let per_bay = 2 * PROFILE_INTERVALS;
+    let nodes = 2 * half_bays * per_bay + 1;
+    let h = spacing / per_bay as f64;
     let f = ei / (h * h * h);
     let element = [
         [12.0 * f, 6.0 * h * f, -12.0 * f, 6.0 * h * f],
@@ -171,19 +206,22 @@ fn static_stiffness(support: &TrackSupport, seat: f64, mid_span: bool) -> f64 {
             }
         }
     }
-    for node in (0..nodes).step_by(2) {
+    for node in (0..nodes).step_by(per_bay) {
         band[2 * node][0] += seat;
     }
-    let loaded = 2 * (2 * half_bays + usize::from(mid_span));
-    let mut load = vec![0.0; dofs];
-    load[loaded] = 1.0;
-    1.0 / banded_cholesky_solve(&mut band, &mut load)[loaded]
+    banded_cholesky(&mut band);
+    std::array::from_fn(|j| {
+        let loaded = 2 * (half_bays * per_bay + j);
+        let mut load = vec![0.0; dofs];
+        load[loaded] = 1.0;
+        banded_cholesky_solve(&band, &mut load);
+        1.0 / load[loaded]
+    })
 }
 
-/// Solves K x = f for a symmetric positive definite K given as its upper band (`band[i][k]` =
-/// K[i][i + k]), by the banded Cholesky factorization K = UᵀU (U overwrites `band`); returns x
-/// (in `f`'s storage).
-fn banded_cholesky_solve<'a>(band: &mut [[f64; 4]], f: &'a mut [f64]) -> &'a [f64] {
+/// Factorizes a symmetric positive definite K, given as its upper band (`band[i][k]` =
+/// K[i][i + k]), into K = UᵀU by the banded Cholesky algorithm; U overwrites `band`.
+fn banded_cholesky(band: &mut [[f64; 4]]) {
     let n = band.len();
     for i in 0..n {
         for k in 0..4 {
@@ -198,23 +236,27 @@ fn banded_cholesky_solve<'a>(band: &mut [[f64; 4]], f: &'a mut [f64]) -> &'a [f6
             band[i][k] = if k == 0 { sum.sqrt() } else { sum / band[i][0] };
         }
     }
+}
+
+/// Solves UᵀU x = f in place, U from [`banded_cholesky`].
+fn banded_cholesky_solve(u: &[[f64; 4]], f: &mut [f64]) {
+    let n = u.len();
     for i in 0..n {
         let mut sum = f[i];
         for m in i.saturating_sub(3)..i {
-            sum -= band[m][i - m] * f[m];
+            sum -= u[m][i - m] * f[m];
         }
-        f[i] = sum / band[i][0];
+        f[i] = sum / u[i][0];
     }
     for i in (0..n).rev() {
         let mut sum = f[i];
         for k in 1..4 {
             if i + k < n {
-                sum -= band[i][k] * f[i + k];
+                sum -= u[i][k] * f[i + k];
             }
         }
-        f[i] = sum / band[i][0];
+        f[i] = sum / u[i][0];
     }
-    f
 }
 
 #[cfg(test)]
@@ -273,5 +315,19 @@ mod tests {
             assert_eq!(power, 0.0);
         }
         assert!(track.stiffness_at(0.0) > track.stiffness_at(0.3));
+        // Three harmonics reproduce the solved profile at its ends: over a sleeper and mid-span.
+        let ratio = track.stiffness_at(0.0) / track.stiffness_at(0.3);
+        let solved = (1.0 + track.variation) / (1.0 - track.variation);
+        assert!(
+            (ratio / solved - 1.0).abs() < 0.02 * track.variation,
+            "{ratio} {solved}"
+        );
+        // The profile is not a pure cosine: its second harmonic is there, smaller than the first.
+        let [first, second, _] = track.harmonics;
+        assert!(
+            second.abs() > 0.01 * first && second.abs() < first,
+            "{:?}",
+            track.harmonics
+        );
     }
 }

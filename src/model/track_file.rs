@@ -275,8 +275,10 @@ impl MeasuredTrack {
         Some((i, h, (x - self.distances[i]) / h))
     }
 
-    /// z at distance `x` [m]: the cubic Hermite curve; the end values outside the points.
-    #[inline]
+    /// z at distance `x` [m]: the cubic Hermite curve; the end values outside the points. Not
+    /// inlined: inlined into the right-hand side, this arm (never taken without a file) cost the
+    /// healthy bearing 70 instructions per evaluation.
+    #[inline(never)]
     pub fn at(&self, x: f64) -> f64 {
         let Some((i, h, t)) = self.piece(x) else {
             return self.end_value(x);
@@ -289,7 +291,7 @@ impl MeasuredTrack {
     }
 
     /// dz/dx at distance `x` [-]: the derivative of [`MeasuredTrack::at`]; 0 outside.
-    #[inline]
+    #[inline(never)]
     pub fn slope(&self, x: f64) -> f64 {
         let Some((i, h, t)) = self.piece(x) else {
             return 0.0;

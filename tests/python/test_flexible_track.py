@@ -114,22 +114,22 @@ def test_the_unsprung_mass_resonance_of_a_flexible_track(unzipdir, model_descrip
 
 def test_the_sleeper_passing_line(unzipdir, model_description):
     """On a smooth rail at 300 km/h the wheel passes a sleeper every 7.2 ms: a line at
-    V/l_s = 138.9 Hz in the housing's acceleration, 0.030 m/s² against 1.1e-5 on the rigid rail
-    (measured)."""
-    lines = {}
+    V/l_s = 138.9 Hz in the housing's acceleration, 0.030 m/s² against 1.1e-5 on the rigid rail,
+    and its second harmonic at 277.8 Hz, 0.0043 against 0.00023 (measured; the third, 0.0004,
+    is lost beside a bearing line the rigid rail shows too)."""
+    spectra = {}
     for structure in (1, 2):
         rows, _ = run(unzipdir, model_description,
                       {"track.structure": structure, "shaftSpeed": SHAFT_SPEED}, 0.6,
                       ["outerRing.acceleration.z"])
         x = rows[2000:, 0] - rows[2000:, 0].mean()
         f = np.fft.rfftfreq(len(x), STEP)
-        amplitude = 4 * np.abs(np.fft.rfft(x * np.hanning(len(x)))) / len(x)
-        band = (f > 100) & (f < 200)
-        peak = np.argmax(np.where(band, amplitude, 0))
-        lines[structure] = (f[peak], amplitude[peak])
-    frequency, flexible = lines[2]
-    assert frequency == pytest.approx(SPEED / 0.6, abs=2.5)  # the 2.5 Hz bins of 0.4 s
-    assert flexible > 100 * lines[1][1]
+        spectra[structure] = 4 * np.abs(np.fft.rfft(x * np.hanning(len(x)))) / len(x)
+    for harmonic, margin in ((1, 100), (2, 10)):
+        band = abs(f - harmonic * SPEED / 0.6) < 10  # clear of the bearing's line at 225 Hz
+        peak = np.argmax(np.where(band, spectra[2], 0))
+        assert f[peak] == pytest.approx(harmonic * SPEED / 0.6, abs=2.5)  # 2.5 Hz bins of 0.4 s
+        assert spectra[2][peak] > margin * spectra[1][peak], (harmonic, spectra[2][peak])
 
 
 def test_refused_with_an_external_wheel_rail_force(unzipdir, model_description):
