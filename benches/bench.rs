@@ -7,7 +7,7 @@
 //! | (none) | machine, real-time factors, ns per RK4 step vs roller count, C-ABI overhead, heap |
 //! | `--accuracy` | accuracy–cost study against a 0.25 µs reference and the stability limit |
 //! | `--rtf-only` | the machine and the real-time factors per path, nothing else |
-//! | `--profile-only [outer\|defects-track\|creep\|flat\|polygon\|flexible-track]` | 0.02 s of the healthy Table 1 case (or the outer-defect, the three defects on a track, or the healthy case with one option on), nothing else (for callgrind) |
+//! | `--profile-only [outer\|defects-track\|creep\|flat\|polygon\|flexible-track\|file-track]` | 0.02 s of the healthy Table 1 case (or the outer-defect, the three defects on a track, or the healthy case with one option on), nothing else (for callgrind) |
 //! | `--abi-instructions S` | C-ABI vs direct doStep loops alone, for callgrind instruction counts |
 //! | `--memory-child` | (internal) RSS of one C-ABI instance in a fresh process |
 //!
@@ -255,6 +255,29 @@ fn healthy_on_flexible_track() -> Parameters {
     }
 }
 
+/// A measured track: 4096 m of two sines (1 mm over 20 m, 0.05 mm over 2 m) every 0.25 m, 16 385
+/// points (a recording car's spacing), written once to cargo's temporary directory.
+fn healthy_on_file_track() -> Parameters {
+    static FILE: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    let path = FILE.get_or_init(|| {
+        let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("bench-track.csv");
+        let mut text = String::from("distance,irregularity\n");
+        for i in 0..=16_384 {
+            let x = 0.25 * i as f64;
+            let z = 1e-3 * (std::f64::consts::TAU * x / 20.0).sin()
+                + 5e-5 * (std::f64::consts::TAU * x / 2.0).sin();
+            text.push_str(&format!("{x},{z}\n"));
+        }
+        std::fs::write(&path, text).expect("the bench's track file");
+        path.to_string_lossy().into_owned()
+    });
+    Parameters {
+        track_source: TrackSource::File,
+        track_file: path.clone(),
+        ..Parameters::default()
+    }
+}
+
 fn outer_defect() -> Parameters {
     Parameters {
         outer_race_defect_width: DEFECT_WIDTH,
@@ -336,7 +359,7 @@ fn real_time_factors() {
         warning.map(|w| format!(" ({w})")).unwrap_or_default()
     );
     println!("   chosen because: {}", choice.reason());
-    let cases: [Case; 7] = [
+    let cases: [Case; 8] = [
         ("healthy Table 1", healthy),
         ("outer-race defect 3.132 mm at π/2", outer_defect),
         (
@@ -355,6 +378,10 @@ fn real_time_factors() {
         (
             "healthy Table 1 on the flexible (ballasted) track",
             healthy_on_flexible_track,
+        ),
+        (
+            "healthy Table 1 on a measured track file",
+            healthy_on_file_track,
         ),
     ];
     let mut samples = vec![vec![Vec::new(); cases.len()]; paths.len()];
@@ -955,10 +982,11 @@ fn profile_only(case: Option<&str>, seconds: Option<&str>) {
         Some("flat") => healthy_with_wheel_flat(),
         Some("polygon") => healthy_with_polygonal_wheel(),
         Some("flexible-track") => healthy_on_flexible_track(),
+        Some("file-track") => healthy_on_file_track(),
         None | Some("healthy") => healthy(),
         Some(other) => panic!(
             "--profile-only {other}: unknown case (healthy, outer, defects-track, creep, flat, \
-             polygon, flexible-track)"
+             polygon, flexible-track, file-track)"
         ),
     };
     let mut m = model(parameters);
