@@ -163,3 +163,71 @@ pub(super) fn defect_rows(
         }
     }
 }
+
+/// One row of a contact side's defect terms as a pass of the race contacts reads it, one value
+/// per roller: a row of [`DefectRows`] sliced to the rollers (`&[f64]`), or [`NoDefects`] for a
+/// bearing without defects. A pass is one kernel, generic over which; with [`NoDefects`] it
+/// reads no rows of zeros. A reduction the kernel subtracts, `x − row.at(j)`, is then `x − 0`,
+/// which is x and folds away; a term it adds is left out by `PRESENT`, since x + 0 is not
+/// always x (−0 + 0 is +0), so that the results are the bits of the kernel without the term.
+pub(super) trait DefectRow: Copy {
+    /// Whether there is a row: `false` only for [`NoDefects`], known at compile time.
+    const PRESENT: bool;
+    /// The row's value at roller j; 0 without a row.
+    fn at(self, j: usize) -> f64;
+}
+
+impl DefectRow for &[f64] {
+    const PRESENT: bool = true;
+    #[inline(always)]
+    fn at(self, j: usize) -> f64 {
+        self[j]
+    }
+}
+
+/// The defect rows of a bearing without defects: none ([`DefectRow`]).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct NoDefects;
+
+impl DefectRow for NoDefects {
+    const PRESENT: bool = false;
+    #[inline(always)]
+    fn at(self, _j: usize) -> f64 {
+        0.0
+    }
+}
+
+/// The rows of one contact side's [`DefectRows`] as the race-contact pass reads them (each a
+/// [`DefectRow`]): all of them, sliced to the rollers, or none ([`DefectSide::NONE`]).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct DefectSide<R> {
+    pub reduction: R,
+    pub rate: R,
+    pub slope_azimuth: R,
+    pub slope_ring: R,
+    pub slope_spin: R,
+}
+
+impl DefectSide<NoDefects> {
+    pub const NONE: Self = DefectSide {
+        reduction: NoDefects,
+        rate: NoDefects,
+        slope_azimuth: NoDefects,
+        slope_ring: NoDefects,
+        slope_spin: NoDefects,
+    };
+}
+
+impl DefectRows {
+    /// The rows of rollers 0..n.
+    #[inline(always)]
+    pub fn side(&self, n: usize) -> DefectSide<&[f64]> {
+        DefectSide {
+            reduction: &self.reduction[..n],
+            rate: &self.rate[..n],
+            slope_azimuth: &self.slope_azimuth[..n],
+            slope_ring: &self.slope_ring[..n],
+            slope_spin: &self.slope_spin[..n],
+        }
+    }
+}

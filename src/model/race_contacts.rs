@@ -4,7 +4,7 @@
 
 use super::constants::Constants;
 use super::contact::ContactDamping;
-use super::defect_rows::DefectRows;
+use super::defect_rows::{DefectRow, DefectRows, DefectSide};
 use super::parameters::MAX_ROLLERS;
 
 /// Width of the chunks in which the race-contact pass evaluates the contact laws: eight
@@ -37,11 +37,9 @@ pub(super) struct ContactRows {
     /// (δ, δ̇, v_s) in, (N, F_t, dissipated power) out.
     input: [[f64; CONTACTS]; 3],
     pub output: [[f64; CONTACTS]; 3],
-    /// Unit normal of the inner contact (from the inner-ring centre to the roller's) and the
-    /// inverse distance of the centres.
-    inner_nx: [f64; MAX_ROLLERS],
-    inner_nz: [f64; MAX_ROLLERS],
-    inner_inverse: [f64; MAX_ROLLERS],
+    /// (n_y, n_z, 1/d) of the inner contact of roller j: the unit normal (from the inner-ring
+    /// centre to the roller's) and the inverse distance of the centres.
+    inner_normal: [[f64; MAX_ROLLERS]; 3],
     /// Per roller j, for the ring sums: its forces on the inner and the outer ring, its torque
     /// on the inner ring and the power its two contacts dissipate. Zero past N (never
     /// written), so that the sums can run over whole chunks.
@@ -54,9 +52,7 @@ impl ContactRows {
         ContactRows {
             input: [[0.0; CONTACTS]; 3],
             output: [[0.0; CONTACTS]; 3],
-            inner_nx: z,
-            inner_nz: z,
-            inner_inverse: z,
+            inner_normal: [z; 3],
             ring_terms: [z; 6],
         }
     }
@@ -190,39 +186,55 @@ pub(super) struct RingLoads {
     pub dissipated: f64,
 }
 
-/// Step 1 of [`race_contacts`] for rollers 0..N. The rows it reads come in `rollers` and the
-/// defect rows; the nine rows it writes are each their own argument, so that the compiler
-/// knows they are disjoint and the loop vectorizes without run-time overlap checks.
-/// `DEFECTS`: whether the model has defects; without, the defect rows (all zero) are not read.
+/// What step 1 of [`race_contacts`] reads: the rings' kinematics, the radii (r_b, R_i, R_o),
+/// the rollers' rows and the defect rows of the inner and the outer contacts.
+struct GeometryInputs<'a, R> {
+    rings: &'a RingKinematics,
+    radii: (f64, f64, f64),
+    rollers: &'a RollerRows<'a>,
+    defects: [DefectSide<R>; 2],
+}
+
+/// Step 1 of [`race_contacts`] for rollers 0..N (Eqs. 1, 3): the geometry of both contacts of
+/// every roller, in one loop. The inner contact from the distance of the centres,
+/// δ_i = R_i + r_b − |p − c_r| − δ_d, δ̇_i = −n·(ṗ − ċ_r) − dδ_d/dt,
+/// v_s = t·(ċ_r − ṗ) + ω_i R_i + ω_b r_b with t = (−n_z, n_y), and its normal and inverse
+/// distance for the forces; the outer one in the frame's own polar coordinates (the outer-ring
+/// centre is the frame's origin, so n = e_r and ṗ·e_r = ṙ, ṗ·e_θ = r θ̇ exactly),
+/// δ_o = r + r_b − R_o − δ_d, δ̇_o = ṙ − dδ_d/dt, v_s = −r θ̇ − ω_b r_b.
 ///
-/// The allowance of many arguments stays: the inner and the outer contacts of a row are N
-/// values apart in the same array, which the compiler proves disjoint only from separate
-/// arguments. With the outer rows in an array, or the rows split at N inside this function,
-/// the step ran many more instructions.
+/// The rows it reads come in one [`GeometryInputs`]. Of the rows it writes, the inner and the
+/// outer contacts' (δ, δ̇, v_s) lie N apart in the same rows of [`ContactRows`], which the
+/// compiler proves disjoint only when each is an argument of its own (a `&mut` slice); the
+/// inner contacts' (n_y, n_z, 1/d) are rows of one array, a constant distance apart. That makes
+/// eight arguments, one above clippy's limit: the allowance stays.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn contact_geometry<const DEFECTS: bool>(
-    (rings, rb, ri, ro): (&RingKinematics, f64, f64, f64),
-    rollers: &RollerRows,
-    [inner_defect, outer_defect]: [&DefectRows; 2],
+fn contact_geometry<R: DefectRow>(
+    inputs: &GeometryInputs<R>,
     deflection: &mut [f64],
     rate: &mut [f64],
     slip: &mut [f64],
     outer_deflection: &mut [f64],
     outer_rate_out: &mut [f64],
     outer_slip: &mut [f64],
-    nx_out: &mut [f64],
-    nz_out: &mut [f64],
-    inverse_out: &mut [f64],
+    normal: &mut [[f64; MAX_ROLLERS]; 3],
 ) {
+    let GeometryInputs {
+        rings,
+        radii: (rb, ri, ro),
+        rollers,
+        defects: [inner_defect, outer_defect],
+    } = *inputs;
     let n = rollers.px.len();
     let (px, pz) = (&rollers.px[..n], &rollers.pz[..n]);
     let (vx, vz) = (&rollers.vx[..n], &rollers.vz[..n]);
     let spin_rate = &rollers.spin_rate[..n];
     let (radius, radial_rate) = (&rollers.radius[..n], &rollers.radial_rate[..n]);
     let orbital_rate = &rollers.orbital_rate[..n];
-    let (inner_reduction, inner_rate) = (&inner_defect.reduction[..n], &inner_defect.rate[..n]);
-    let (outer_reduction, outer_rate) = (&outer_defect.reduction[..n], &outer_defect.rate[..n]);
+    let [nx_out, nz_out, inverse_out] = normal;
+    let (nx_out, nz_out) = (&mut nx_out[..n], &mut nz_out[..n]);
+    let inverse_out = &mut inverse_out[..n];
     let [yr, zr, vyr, vzr] = rings.inner;
     for j in 0..n {
         let (dx, dz) = (px[j] - yr, pz[j] - zr);
@@ -233,45 +245,28 @@ fn contact_geometry<const DEFECTS: bool>(
         let inverse = dist * inverse_squared;
         let (nx, nz) = (dx * inverse, dz * inverse);
         let (rvx, rvz) = (vyr - vx[j], vzr - vz[j]);
-        // x − 0 is x, so the rows without defects give the same bits as the rows of zeros.
-        deflection[j] = if DEFECTS {
-            ri + rb - dist - inner_reduction[j]
-        } else {
-            ri + rb - dist
-        };
-        // δ̇_i = −n·(ṗ − ċ_r) − dδ_d/dt; v_s = t·(ċ_r − ṗ) + ω_i R_i + ω_b r_b, t = (−n_z, n_y)
-        rate[j] = if DEFECTS {
-            nx * rvx + nz * rvz - inner_rate[j]
-        } else {
-            nx * rvx + nz * rvz
-        };
+        // x − 0 is x: without defects (`NoDefects`, zero) no rows of zeros are read.
+        deflection[j] = ri + rb - dist - inner_defect.reduction.at(j);
+        rate[j] = nx * rvx + nz * rvz - inner_defect.rate.at(j);
         slip[j] = -nz * rvx + nx * rvz + rings.inner_surface_speed + spin_rate[j] * rb;
         nx_out[j] = nx;
         nz_out[j] = nz;
-        if DEFECTS {
+        if R::PRESENT {
             // Read only by the defects' slope terms.
             inverse_out[j] = inverse;
         }
-        outer_deflection[j] = if DEFECTS {
-            radius[j] + rb - ro - outer_reduction[j]
-        } else {
-            radius[j] + rb - ro
-        };
-        outer_rate_out[j] = if DEFECTS {
-            radial_rate[j] - outer_rate[j]
-        } else {
-            radial_rate[j]
-        };
+        outer_deflection[j] = radius[j] + rb - ro - outer_defect.reduction.at(j);
+        outer_rate_out[j] = radial_rate[j] - outer_defect.rate.at(j);
         outer_slip[j] = -(radius[j] * orbital_rate[j]) - spin_rate[j] * rb;
     }
 }
 
 /// The rows [`contact_forces`] reads, for rollers 0..N: the contact laws' results of the
 /// inner and the outer contacts, the inner contacts' normals and inverse distances, the
-/// rollers' e_r and 1/r, and the defects' slopes. Rows that are only read can share a struct;
-/// the rows written are each their own argument (or rows of one array, a constant distance
-/// apart), so that the compiler knows they are disjoint.
-struct ForceRows<'a> {
+/// rollers' e_r and 1/r, and the defects' slopes (none for a healthy bearing). Rows that are
+/// only read can share a struct; the rows written are each their own argument (or rows of one
+/// array, a constant distance apart), so that the compiler knows they are disjoint.
+struct ForceRows<'a, R> {
     load: &'a [f64],
     ft: &'a [f64],
     power: &'a [f64],
@@ -284,22 +279,18 @@ struct ForceRows<'a> {
     sin: &'a [f64],
     cos: &'a [f64],
     inverse_radius: &'a [f64],
-    inner_slope: &'a [f64],
-    inner_ring_slope: &'a [f64],
-    inner_spin_slope: &'a [f64],
-    outer_slope: &'a [f64],
-    outer_spin_slope: &'a [f64],
+    inner_defect: DefectSide<R>,
+    outer_defect: DefectSide<R>,
 }
 
 /// Step 3 of [`race_contacts`] for rollers 0..N: the rows it reads in one [`ForceRows`]; the rows
 /// it writes each their own argument, or rows of one array (`ring_terms`, whose rows lie a
-/// constant distance apart), so that the compiler knows they are disjoint. Without `DEFECTS`
-/// the defects' slope terms (zero) are left out; the results differ from adding the zeros at
-/// most in the sign of a zero.
+/// constant distance apart), so that the compiler knows they are disjoint. Without the defects'
+/// slope rows their terms are left out, not added as zeros (which could turn a −0 into +0).
 #[inline(always)]
-fn contact_forces<const DEFECTS: bool>(
+fn contact_forces<R: DefectRow>(
     (rb, ri): (f64, f64),
-    rows: &ForceRows,
+    rows: &ForceRows<R>,
     fy: &mut [f64],
     fz: &mut [f64],
     moment: &mut [f64],
@@ -318,11 +309,8 @@ fn contact_forces<const DEFECTS: bool>(
         sin,
         cos,
         inverse_radius,
-        inner_slope,
-        inner_ring_slope,
-        inner_spin_slope,
-        outer_slope,
-        outer_spin_slope,
+        inner_defect,
+        outer_defect,
     } = *rows;
     let n = load.len();
     let (fy, fz, moment) = (&mut fy[..n], &mut fz[..n], &mut moment[..n]);
@@ -341,8 +329,8 @@ fn contact_forces<const DEFECTS: bool>(
         // Inner contact: N along +n on the roller, the traction and the tangential force of
         // a defect's slope (energy-consistent defects) along t = (−n_z, n_y).
         let (load_i, ft_i) = (load[j], ft[j]);
-        let tangential = if DEFECTS {
-            ft_i + load_i * inner_slope[j] * inverse[j]
+        let tangential = if R::PRESENT {
+            ft_i + load_i * inner_defect.slope_azimuth.at(j) * inverse[j]
         } else {
             ft_i
         };
@@ -350,8 +338,8 @@ fn contact_forces<const DEFECTS: bool>(
         let fz_i = load_i * nz[j] + tangential * nx[j];
         // Outer contact: N along −e_r, the tangential force along e_θ.
         let (load_o, ft_o) = (outer_load[j], outer_ft[j]);
-        let tangential = if DEFECTS {
-            ft_o + load_o * outer_slope[j] * inverse_radius[j]
+        let tangential = if R::PRESENT {
+            ft_o + load_o * outer_defect.slope_azimuth.at(j) * inverse_radius[j]
         } else {
             ft_o
         };
@@ -359,18 +347,21 @@ fn contact_forces<const DEFECTS: bool>(
         let fz_o = -load_o * sin[j] + tangential * cos[j];
         fy[j] = fy_i + fy_o;
         fz[j] = fz_i + fz_o;
-        moment[j] = if DEFECTS {
-            -(rb * ft_i) + rb * ft_o + load_i * inner_spin_slope[j] + load_o * outer_spin_slope[j]
+        let traction = -(rb * ft_i) + rb * ft_o;
+        moment[j] = if R::PRESENT {
+            traction
+                + load_i * inner_defect.slope_spin.at(j)
+                + load_o * outer_defect.slope_spin.at(j)
         } else {
-            -(rb * ft_i) + rb * ft_o
+            traction
         };
         // The rings get the opposite forces.
         inner_fy[j] = -fy_i;
         inner_fz[j] = -fz_i;
         outer_fy[j] = -fy_o;
         outer_fz[j] = -fz_o;
-        inner_torque[j] = if DEFECTS {
-            load_i * inner_ring_slope[j] - ri * ft_i
+        inner_torque[j] = if R::PRESENT {
+            load_i * inner_defect.slope_ring.at(j) - ri * ft_i
         } else {
             -(ri * ft_i)
         };
@@ -396,12 +387,71 @@ pub(super) struct RollerRows<'a> {
     pub vz: &'a [f64],
 }
 
-/// `f::<true>(args)` if `defects`, else `f::<false>(args)`: the call of a pass with a
-/// compile-time choice of whether the model has defects, written once.
-macro_rules! with_defects {
-    ($defects:expr, $f:ident($($arg:expr),* $(,)?)) => {
-        if $defects { $f::<true>($($arg),*) } else { $f::<false>($($arg),*) }
+/// Step 1 of [`race_contacts`] with the defect rows `defects` (inner, outer contacts): splits
+/// the rows of [`ContactRows`] it writes into the arguments of [`contact_geometry`].
+#[inline(always)]
+fn geometry_step<R: DefectRow>(
+    radii: (f64, f64, f64),
+    (rings, rollers): (&RingKinematics, &RollerRows),
+    defects: [DefectSide<R>; 2],
+    w: &mut ContactRows,
+) {
+    let n = rollers.px.len();
+    let inputs = GeometryInputs {
+        rings,
+        radii,
+        rollers,
+        defects,
     };
+    let [deflection, rate, slip] = &mut w.input;
+    let (outer_deflection, deflection) = deflection[..2 * n].split_at_mut(n);
+    let (outer_rate, rate) = rate[..2 * n].split_at_mut(n);
+    let (outer_slip, slip) = slip[..2 * n].split_at_mut(n);
+    contact_geometry(
+        &inputs,
+        deflection,
+        rate,
+        slip,
+        outer_deflection,
+        outer_rate,
+        outer_slip,
+        &mut w.inner_normal,
+    );
+}
+
+/// Step 3 of [`race_contacts`] with the defect rows `defects` (inner, outer contacts): the
+/// forces and moments on the rollers into `[fy, fz, moment]`, the ring terms into `w`.
+#[inline(always)]
+fn forces_step<R: DefectRow>(
+    radii: (f64, f64),
+    rollers: &RollerRows,
+    [inner_defect, outer_defect]: [DefectSide<R>; 2],
+    w: &mut ContactRows,
+    [fy, fz, moment]: [&mut [f64]; 3],
+) {
+    let n = rollers.px.len();
+    let [load, ft, power] = &w.output;
+    let (outer_load, load) = load[..2 * n].split_at(n);
+    let (outer_ft, ft) = ft[..2 * n].split_at(n);
+    let (outer_power, power) = power[..2 * n].split_at(n);
+    let [nx, nz, inverse] = &w.inner_normal;
+    let rows = ForceRows {
+        load,
+        ft,
+        power,
+        outer_load,
+        outer_ft,
+        outer_power,
+        nx: &nx[..n],
+        nz: &nz[..n],
+        inverse: &inverse[..n],
+        sin: &rollers.sin[..n],
+        cos: &rollers.cos[..n],
+        inverse_radius: &rollers.inverse_radius[..n],
+        inner_defect,
+        outer_defect,
+    };
+    contact_forces(radii, &rows, fy, fz, moment, &mut w.ring_terms);
 }
 
 /// The race contacts of all rollers (pass 4 of [`derivatives`](super::derivatives::derivatives)):
@@ -410,10 +460,8 @@ macro_rules! with_defects {
 /// outer race is centred at the origin and at rest, and `rings.inner` is c_r − c_o and ċ_r − ċ_o.
 ///
 /// In four steps, none of which branches per contact:
-/// 1. geometry of both contacts of every roller (a loop over rollers that vectorizes): the
-///    inner contact from the distance of the centres; the outer one in the frame's own polar
-///    coordinates, δ_o = r + r_b − R_o − δ_d, δ̇_o = ṙ − δ̇_d, v_s = −r θ̇ − ω_b r_b (the
-///    outer-ring centre is the frame's origin, so n = e_r and ṗ·e_r = ṙ, ṗ·e_θ = r θ̇ exactly);
+/// 1. geometry of both contacts of every roller ([`contact_geometry`], a loop over rollers that
+///    vectorizes);
 /// 2. the contact laws of all 2N contacts in chunks of [`LANES`] (δ^(10/9), damping, traction
 ///    and its exponential: most of the cost); an unloaded contact gives zeros. Gathering the
 ///    loaded ones first cost more than it saved (about 25 of the 34 contacts of Table 1's
@@ -421,49 +469,33 @@ macro_rules! with_defects {
 /// 3. the forces and moments of every roller (vectorizes);
 /// 4. the ring sums, lane by lane in a fixed order ([`chunked_sum`]).
 ///
-/// Steps 1 and 3 come in two copies, with and without the defect rows (`defects`: whether the
-/// model has any), so that a healthy bearing does not read and add rows of zeros.
+/// Steps 1 and 3 are each one kernel, generic over the defect rows ([`DefectRow`]): `defects`
+/// (whether the model has any) chooses the rows of [`DefectRows`] or
+/// [`NoDefects`](super::defect_rows::NoDefects), so that a healthy bearing neither reads nor
+/// adds rows of zeros.
 #[inline(always)]
 pub(super) fn race_contacts(
     c: &Constants,
     rings: &RingKinematics,
     rollers: &RollerRows,
-    (defects, [inner_defect, outer_defect]): (bool, [&DefectRows; 2]),
+    (defects, [inner, outer]): (bool, [&DefectRows; 2]),
     work: &mut ContactRows,
     [fy, fz, moment]: [&mut [f64]; 3],
 ) -> RingLoads {
     let n = rollers.px.len();
-    let (rb, ri, ro) = (c.roller_radius, c.inner_radius, c.outer_radius);
     let w = work;
+    let (rb, ri, ro) = (c.roller_radius, c.inner_radius, c.outer_radius);
 
     // 1. Geometry.
-    {
-        let [deflection, rate, slip] = &mut w.input;
-        let (outer_deflection, deflection) = deflection[..2 * n].split_at_mut(n);
-        let (outer_rate_out, rate) = rate[..2 * n].split_at_mut(n);
-        let (outer_slip, slip) = slip[..2 * n].split_at_mut(n);
-        let (nx_out, nz_out, inverse_out) = (
-            &mut w.inner_nx[..n],
-            &mut w.inner_nz[..n],
-            &mut w.inner_inverse[..n],
+    if defects {
+        geometry_step(
+            (rb, ri, ro),
+            (rings, rollers),
+            [inner.side(n), outer.side(n)],
+            w,
         );
-        with_defects!(
-            defects,
-            contact_geometry(
-                (rings, rb, ri, ro),
-                rollers,
-                [inner_defect, outer_defect],
-                deflection,
-                rate,
-                slip,
-                outer_deflection,
-                outer_rate_out,
-                outer_slip,
-                nx_out,
-                nz_out,
-                inverse_out,
-            )
-        );
+    } else {
+        geometry_step((rb, ri, ro), (rings, rollers), [DefectSide::NONE; 2], w);
     }
 
     // 2. The contact laws of all 2N contacts.
@@ -484,33 +516,21 @@ pub(super) fn race_contacts(
     }
 
     // 3. The forces and moments.
-    {
-        let [load, ft, power] = &w.output;
-        let (outer_load, load) = load[..2 * n].split_at(n);
-        let (outer_ft, ft) = ft[..2 * n].split_at(n);
-        let (outer_power, power) = power[..2 * n].split_at(n);
-        let rows = ForceRows {
-            load,
-            ft,
-            power,
-            outer_load,
-            outer_ft,
-            outer_power,
-            nx: &w.inner_nx[..n],
-            nz: &w.inner_nz[..n],
-            inverse: &w.inner_inverse[..n],
-            sin: &rollers.sin[..n],
-            cos: &rollers.cos[..n],
-            inverse_radius: &rollers.inverse_radius[..n],
-            inner_slope: &inner_defect.slope_azimuth[..n],
-            inner_ring_slope: &inner_defect.slope_ring[..n],
-            inner_spin_slope: &inner_defect.slope_spin[..n],
-            outer_slope: &outer_defect.slope_azimuth[..n],
-            outer_spin_slope: &outer_defect.slope_spin[..n],
-        };
-        with_defects!(
-            defects,
-            contact_forces((rb, ri), &rows, fy, fz, moment, &mut w.ring_terms)
+    if defects {
+        forces_step(
+            (rb, ri),
+            rollers,
+            [inner.side(n), outer.side(n)],
+            w,
+            [fy, fz, moment],
+        );
+    } else {
+        forces_step(
+            (rb, ri),
+            rollers,
+            [DefectSide::NONE; 2],
+            w,
+            [fy, fz, moment],
         );
     }
 
