@@ -207,9 +207,8 @@ struct GeometryInputs<'a, R> {
 /// outer contacts' (δ, δ̇, v_s) lie N apart in the same rows of [`ContactRows`], which the
 /// compiler proves disjoint only when each is an argument of its own (a `&mut` slice); the
 /// inner contacts' (n_y, n_z, 1/d) are rows of one array, a constant distance apart. That makes
-/// eight arguments, one above clippy's limit: the allowance stays.
+/// eight arguments, the project's limit (clippy.toml).
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 fn contact_geometry<R: DefectRow>(
     inputs: &GeometryInputs<R>,
     deflection: &mut [f64],
