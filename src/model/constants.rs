@@ -58,6 +58,9 @@ pub(super) struct Constants {
     pub longitudinal_creep: Option<LongitudinalCreep>,
     /// The flexible track under the wheel (flexible_track.rs), if `track.structure` is flexible.
     pub flexible_track: Option<FlexibleTrack>,
+    /// Whether any option adds to the right-hand side after `derivatives` (the creep, the
+    /// flexible track): `derivatives::add_surroundings`.
+    pub surroundings: bool,
     /// Where [`Constants::wheel_reference`] reads the rail's deflection, and its weight (1 on a
     /// flexible track; 0 on the rigid rail, whose index 0 is then any state).
     rail_index: usize,
@@ -86,6 +89,8 @@ impl Constants {
                 track: derived.flexible_track.is_some(),
             },
             flexible_track: derived.flexible_track,
+            surroundings: parameters.wheel_rail_longitudinal_creep
+                || derived.flexible_track.is_some(),
             rail_index: if derived.flexible_track.is_some() {
                 RollerLayout {
                     n: parameters.roller_count,

@@ -55,12 +55,28 @@ impl RightHandSide for SubstepRhs<'_> {
             self.scratch,
             (Some(self.azimuths), None),
         );
-        if let Some(creep) = &self.constants.longitudinal_creep {
-            add_longitudinal_creep(self.constants, creep, inputs, reference_z, y, dy);
+        if self.constants.surroundings {
+            add_surroundings(self.constants, inputs, reference_z, y, dy);
         }
-        if let Some(track) = &self.constants.flexible_track {
-            add_flexible_track(self.constants, track, inputs, reference_z, y, dy);
-        }
+    }
+}
+
+/// The options beyond the paper that add to the right-hand side after [`derivatives`]: the
+/// rail's creep and the flexible track. One branch on the step's path for both, and not
+/// inlined, so that without them the step compiles as the paper's.
+#[inline(never)]
+pub(super) fn add_surroundings(
+    c: &Constants,
+    inputs: &Inputs,
+    reference_z: f64,
+    y: &[f64],
+    dy: &mut [f64],
+) {
+    if let Some(creep) = &c.longitudinal_creep {
+        add_longitudinal_creep(c, creep, inputs, reference_z, y, dy);
+    }
+    if let Some(track) = &c.flexible_track {
+        add_flexible_track(c, track, inputs, reference_z, y, dy);
     }
 }
 
