@@ -228,6 +228,9 @@ pub struct MeasuredTrack {
     distances: Vec<f64>,
     values: Vec<f64>,
     slopes: Vec<f64>,
+    /// (n − 1)/(x_(n−1) − x_0): intervals per metre on average, for the first guess of the
+    /// interval that holds a distance (`piece`).
+    intervals_per_metre: f64,
 }
 
 impl MeasuredTrack {
@@ -255,6 +258,7 @@ impl MeasuredTrack {
         assert!(n >= 3 && values.len() == n, "at least three points");
         let slopes = spline_slopes(&distances, &values);
         MeasuredTrack {
+            intervals_per_metre: (n - 1) as f64 / (distances[n - 1] - distances[0]),
             distances,
             values,
             slopes,
@@ -270,7 +274,20 @@ impl MeasuredTrack {
         if x.is_nan() || x < self.distances[0] || x >= self.distances[n - 1] {
             return None;
         }
-        let i = self.distances.partition_point(|&d| d <= x) - 1;
+        // The interval the mean spacing points to, moved a few intervals to the one that holds
+        // x, which a recording car's even spacing finds at once; a binary search otherwise. Either
+        // way it is the one interval with x_i ≤ x < x_(i+1), so the result does not depend on
+        // the way there (and a lookup touches two or three cache lines, not log₂ n).
+        let guess = ((x - self.distances[0]) * self.intervals_per_metre) as usize;
+        let mut i = guess.min(n - 2);
+        let mut steps = 0;
+        while steps < 4 && (x < self.distances[i] || x >= self.distances[i + 1]) {
+            i = if x < self.distances[i] { i - 1 } else { i + 1 };
+            steps += 1;
+        }
+        if x < self.distances[i] || x >= self.distances[i + 1] {
+            i = self.distances.partition_point(|&d| d <= x) - 1;
+        }
         let h = self.distances[i + 1] - self.distances[i];
         Some((i, h, (x - self.distances[i]) / h))
     }
@@ -520,6 +537,25 @@ mod tests {
 
     /// Exact at the points, C¹, the slope is the derivative, accurate on unequal spacing, and
     /// the end values hold outside.
+    /// The interval found from the mean spacing is the binary search's, on even and on very
+    /// uneven spacing (clustered points, a long gap).
+    #[test]
+    fn the_interval_is_the_binary_searchs() {
+        let even: Vec<f64> = (0..200).map(|i| 0.25 * i as f64).collect();
+        let mut uneven: Vec<f64> = (0..100).map(|i| 0.001 * i as f64).collect();
+        uneven.extend((0..100).map(|i| 50.0 + 0.5 * i as f64));
+        for distances in [even, uneven] {
+            let values = distances.iter().map(|x| 1e-3 * (0.3 * x).sin()).collect();
+            let track = MeasuredTrack::new(distances.clone(), values);
+            let last = distances[distances.len() - 1];
+            for k in 0..5000 {
+                let x = last * k as f64 / 5000.0;
+                let (i, _, _) = track.piece(x).unwrap();
+                assert_eq!(i, distances.partition_point(|&d| d <= x) - 1, "x = {x}");
+            }
+        }
+    }
+
     #[test]
     fn the_curve_passes_the_points_and_holds_its_ends() {
         let profile = |x: f64| 1e-3 * (0.7 * x).sin() + 2e-4 * (2.3 * x).cos();
