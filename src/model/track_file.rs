@@ -197,8 +197,14 @@ pub fn parse(reader: impl Read) -> Result<(Vec<f64>, Vec<f64>), FileError> {
                 number,
                 format!(
                     "irregularity {} m exceeds {MAX_IRREGULARITY} m in magnitude (the range of \
-                     the input trackIrregularity)",
-                    fields[1]
+                     the input trackIrregularity){}",
+                    fields[1],
+                    // A profile in millimetres is the likely mistake: say so.
+                    if z.abs() <= 1e3 * MAX_IRREGULARITY {
+                        "; the file is in metres (millimetres? divide by 1000)"
+                    } else {
+                        ""
+                    }
                 ),
             ));
         }

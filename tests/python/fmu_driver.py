@@ -105,6 +105,21 @@ def in_initialization_mode(unzipdir, model_description, values, log=None):
     return slave, vr
 
 
+def refusal_at_initialization(unzipdir, model_description, values):
+    """The message with which fmi2ExitInitializationMode refuses `values` (asserting that it
+    does), the instance freed."""
+    log = LogCapture()
+    slave, _ = in_initialization_mode(unzipdir, model_description, values, log)
+    try:
+        try:
+            slave.exitInitializationMode()
+        except Exception:
+            return log.messages()[-1]
+        raise AssertionError(f"{values} accepted at fmi2ExitInitializationMode")
+    finally:
+        slave.freeInstance()
+
+
 def initialize(slave, start=0.0):
     slave.setupExperiment(startTime=start)
     slave.enterInitializationMode()

@@ -11,10 +11,9 @@ import math
 
 import numpy as np
 import pytest
-from fmpy.fmi1 import FMICallException
 from scipy.signal import csd, welch
 
-from fmu_driver import LogCapture, in_initialization_mode
+from fmu_driver import in_initialization_mode, refusal_at_initialization
 
 STEP = 1e-4
 SPEED = 300 / 3.6  # m/s
@@ -135,14 +134,7 @@ def test_the_sleeper_passing_line(unzipdir, model_description):
 def test_refused_with_an_external_wheel_rail_force(unzipdir, model_description):
     """The track carries the wheel through the model's own Hertz contact: with wheelRail.mode =
     external it would do nothing, so the combination is refused, naming both."""
-    log = LogCapture()
-    slave, _ = in_initialization_mode(unzipdir, model_description,
-                                      {"track.structure": 2, "wheelRail.mode": 2}, log)
-    try:
-        with pytest.raises(FMICallException):
-            slave.exitInitializationMode()
-        message = log.messages()[-1]
-        assert "invalid parameter track.structure = 2: (flexible) has no effect with " \
-            "wheelRail.mode = external" in message, message
-    finally:
-        slave.freeInstance()
+    message = refusal_at_initialization(unzipdir, model_description,
+                                        {"track.structure": 2, "wheelRail.mode": 2})
+    assert "invalid parameter track.structure = 2: (flexible) has no effect with " \
+        "wheelRail.mode = external" in message, message

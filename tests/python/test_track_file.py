@@ -120,6 +120,9 @@ BAD_FILES = [
     ("short.csv", "0,0\n1,0\n", ' holds 2 points; at least 4 are needed'),
     ("large.csv", "0,0\n1,0.5\n2,0\n3,0\n",
      ', line 2: irregularity 0.5 m exceeds 0.1 m in magnitude'),
+    ("millimetres.csv", "0,0\n1,5\n2,0\n3,0\n",
+     ', line 2: irregularity 5 m exceeds 0.1 m in magnitude (the range of the input '
+     'trackIrregularity); the file is in metres (millimetres? divide by 1000)'),
     ("missing.csv", None, ' cannot be read: No such file or directory'),
 ]
 

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from fmu_driver import LogCapture, in_initialization_mode
+from fmu_driver import LogCapture, in_initialization_mode, refusal_at_initialization
 
 STEP = 1e-4
 RADIUS = 0.43
@@ -91,17 +91,10 @@ def test_a_flat_longer_than_the_wheel_radius_is_refused(unzipdir, model_descript
 def test_a_flat_with_an_external_wheel_rail_force_is_refused(unzipdir, model_description):
     """The flat acts through the model's own Hertz contact: with wheelRail.mode = external it
     would do nothing, so the combination is refused, naming both."""
-    log = LogCapture()
-    slave, _ = in_initialization_mode(unzipdir, model_description,
-                                      {"wheel.flatLength": 0.05, "wheelRail.mode": 2}, log)
-    try:
-        with pytest.raises(Exception):
-            slave.exitInitializationMode()
-        message = log.messages()[-1]
-        assert "invalid parameter wheel.flatLength = 0.05: has no effect with wheelRail.mode = " \
-            "external" in message, message
-    finally:
-        slave.freeInstance()
+    message = refusal_at_initialization(unzipdir, model_description,
+                                        {"wheel.flatLength": 0.05, "wheelRail.mode": 2})
+    assert "invalid parameter wheel.flatLength = 0.05: has no effect with wheelRail.mode = " \
+        "external" in message, message
 
 
 def test_the_surroundings_example_draws_its_figure(fmu_path, tmp_path, capsys):
