@@ -71,6 +71,11 @@ impl Constants {
     /// The constants of `parameters` with the track profile `track` (generated or read by
     /// [`Parameters::track_table`]).
     pub fn new(parameters: &Parameters, derived: &Derived, track: Option<TrackTable>) -> Constants {
+        let flexible = derived.flexible_track.is_some();
+        let layout = RollerLayout {
+            n: parameters.roller_count,
+            track: flexible,
+        };
         Constants {
             wheel_radius: parameters.wheel_radius,
             track_source: parameters.track_source,
@@ -84,27 +89,11 @@ impl Constants {
                 parameters.sensor_bandwidth,
                 parameters.sensor_anti_alias_cutoff,
             ),
-            layout: RollerLayout {
-                n: parameters.roller_count,
-                track: derived.flexible_track.is_some(),
-            },
+            layout,
             flexible_track: derived.flexible_track,
-            surroundings: parameters.wheel_rail_longitudinal_creep
-                || derived.flexible_track.is_some(),
-            rail_index: if derived.flexible_track.is_some() {
-                RollerLayout {
-                    n: parameters.roller_count,
-                    track: true,
-                }
-                .track()
-            } else {
-                0
-            },
-            rail_weight: if derived.flexible_track.is_some() {
-                1.0
-            } else {
-                0.0
-            },
+            surroundings: parameters.wheel_rail_longitudinal_creep || flexible,
+            rail_index: if flexible { layout.track() } else { 0 },
+            rail_weight: if flexible { 1.0 } else { 0.0 },
             contact: ContactLaws::new(
                 derived.contact_stiffness,
                 match parameters.contact_damping_model {

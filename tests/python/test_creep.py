@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from fmu_driver import in_initialization_mode
+from fmu_driver import in_initialization_mode, run_steps
 
 STEP = 1e-4
 
@@ -23,11 +23,8 @@ def run(unzipdir, model_description, rpm, creep, duration=0.2):
     try:
         slave.exitInitializationMode()
         f11 = slave.getReal([vr["wheelRail.creepCoefficient"]])[0]
-        rows = []
-        for k in range(round(duration / STEP)):
-            slave.doStep(currentCommunicationPoint=k * STEP, communicationStepSize=STEP)
-            rows.append(slave.getReal([vr["innerRing.acceleration.y"],
-                                       vr["outerRing.acceleration.z"]]))
+        rows = run_steps(slave, [vr["innerRing.acceleration.y"], vr["outerRing.acceleration.z"]],
+                         0, round(duration / STEP), step=STEP)
         slave.terminate()
     finally:
         slave.freeInstance()

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from scipy.signal import csd, welch
 
-from fmu_driver import in_initialization_mode, refusal_at_initialization
+from fmu_driver import in_initialization_mode, refusal_at_initialization, run_steps
 
 STEP = 1e-4
 SPEED = 300 / 3.6  # m/s
@@ -43,10 +43,7 @@ def run(unzipdir, model_description, values, duration, names):
         slave.exitInitializationMode()
         calculated = {n: slave.getReal([vr[n]])[0]
                       for n in ("track.staticStiffness", "track.stiffnessVariation")}
-        rows = []
-        for k in range(round(duration / STEP)):
-            slave.doStep(currentCommunicationPoint=k * STEP, communicationStepSize=STEP)
-            rows.append(slave.getReal([vr[n] for n in names]))
+        rows = run_steps(slave, [vr[n] for n in names], 0, round(duration / STEP), step=STEP)
         slave.terminate()
     finally:
         slave.freeInstance()

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from fmu_driver import LogCapture, in_initialization_mode, refusal_at_initialization
+from fmu_driver import LogCapture, in_initialization_mode, refusal_at_initialization, run_steps
 
 STEP = 1e-4
 RADIUS = 0.43
@@ -22,10 +22,7 @@ def run(unzipdir, model_description, settings, integers=(), duration=0.2, output
     try:
         slave.exitInitializationMode()
         depth = slave.getReal([vr["wheel.flatDepth"]])[0]
-        rows = []
-        for k in range(round(duration / STEP)):
-            slave.doStep(currentCommunicationPoint=k * STEP, communicationStepSize=STEP)
-            rows.append(slave.getReal([vr[n] for n in outputs]))
+        rows = run_steps(slave, [vr[n] for n in outputs], 0, round(duration / STEP), step=STEP)
         slave.terminate()
     finally:
         slave.freeInstance()
